@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.20)
+project(pointshell VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the tool is benchmarked, and Eigen in Debug is ~30x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(POINTSHELL_TESTS "Build the tests" ON)
+
+# Warnings as an interface target, linked PRIVATE by every project target.
+add_library(pointshell_warnings INTERFACE)
+target_compile_options(pointshell_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(core)
+add_subdirectory(scripting)
+add_subdirectory(app)
+
+if(POINTSHELL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

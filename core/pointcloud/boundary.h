@@ -1,0 +1,26 @@
+#pragma once
+// Boundary points and ordered boundary loops of a point-sampled surface (math-notes §1): a point is on
+// the boundary when its tangent-projected neighbours leave an angular gap larger than a threshold;
+// boundary points are linked into loops through their neighbourhoods and ordered along the boundary.
+#include <vector>
+
+#include "core/common/types.h"
+#include "core/pointcloud/knn.h"
+
+namespace ps::pointcloud {
+
+struct BoundaryOptions {
+  int k = 16;                     // neighbours examined around each point
+  double angle_gap = 1.5707963267948966;  // π/2: robust on noisy scans; closer to π for clean dense sampling
+  int min_loop_points = 6;        // smaller clusters of boundary points are sampling noise, not holes
+};
+
+struct BoundaryLoops {
+  std::vector<char> is_boundary;            // per point
+  std::vector<std::vector<int>> loops;      // each ordered along the boundary, longest first
+};
+
+BoundaryLoops detect_boundaries(const Points& points, const Points& normals, const Neighbours& nb,
+                                const BoundaryOptions& options);
+
+}  // namespace ps::pointcloud

@@ -1,0 +1,90 @@
+#include "core/pointcloud/knn.h"
+
+#include <nanoflann.hpp>
+
+#include "core/common/error.h"
+
+namespace ps::pointcloud {
+
+namespace {
+struct Adaptor {
+  const Points& pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][int(d)]; }
+  template <class B>
+  bool kdtree_get_bbox(B&) const { return false; }
+};
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3,
+                                                 std::size_t>;
+}  // namespace
+
+struct KdTree::Impl {
+  Points pts;
+  Adaptor adaptor{pts};
+  Tree tree;
+  explicit Impl(const Points& p) : pts(p), adaptor{pts}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(12)) {
+    tree.buildIndex();
+  }
+};
+
+KdTree::KdTree(const Points& points) : impl_(std::make_unique<Impl>(points)) {}
+KdTree::~KdTree() = default;
+KdTree::KdTree(KdTree&&) noexcept = default;
+KdTree& KdTree::operator=(KdTree&&) noexcept = default;
+std::size_t KdTree::size() const { return impl_->pts.size(); }
+
+std::vector<int> KdTree::knn(const Vec3& q, int k, std::vector<double>* squared_distances) const {
+  std::size_t kk = std::min<std::size_t>(std::size_t(std::max(k, 0)), impl_->pts.size());
+  std::vector<std::size_t> idx(kk);
+  std::vector<double> d2(kk);
+  std::size_t found = kk ? impl_->tree.knnSearch(q.data(), kk, idx.data(), d2.data()) : 0;
+  std::vector<int> out(found);
+  for (std::size_t i = 0; i < found; ++i) out[i] = int(idx[i]);
+  if (squared_distances) {
+    d2.resize(found);
+    *squared_distances = std::move(d2);
+  }
+  return out;
+}
+
+std::vector<int> KdTree::radius(const Vec3& q, double r) const {
+  std::vector<std::pair<std::size_t, double>> matches;
+  nanoflann::SearchParams params;
+  params.sorted = true;
+  impl_->tree.radiusSearch(q.data(), r * r, matches, params);
+  std::vector<int> out;
+  out.reserve(matches.size());
+  for (auto& m : matches) out.push_back(int(m.first));
+  return out;
+}
+
+int KdTree::nearest(const Vec3& q) const {
+  require(size() > 0, "nearest point of an empty cloud");
+  return knn(q, 1).front();
+}
+
+Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k) {
+  require(k >= 1, "number of neighbours k must be at least 1 (got " + std::to_string(k) + ")");
+  require(points.size() > std::size_t(k),
+          "a cloud of " + std::to_string(points.size()) + " points is too small for k = " + std::to_string(k) +
+              " neighbours");
+  Neighbours nb;
+  nb.k = k;
+  nb.index.resize(points.size() * k);
+  nb.dist.resize(points.size() * k);
+  std::vector<double> d2;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::vector<int> idx = tree.knn(points[i], k + 1, &d2);
+    // Drop the point itself (it is first unless duplicates exist: remove by index).
+    int w = 0;
+    for (std::size_t j = 0; j < idx.size() && w < k; ++j) {
+      if (std::size_t(idx[j]) == i) continue;
+      nb.index[i * k + w] = idx[j];
+      nb.dist[i * k + w] = std::sqrt(d2[j]);
+      ++w;
+    }
+  }
+  return nb;
+}
+
+}  // namespace ps::pointcloud
