@@ -1,0 +1,117 @@
+#pragma once
+// The meshless discretization of a parameterized point cloud (paper §4.1–4.2): what the Kirchhoff–Love
+// mechanics consumes. Nodes from the λ-driven quadtree, MLS shape functions with square supports that
+// reach across seams, Gauss points on the leaf cells, the reference surface fitted from the cloud, and
+// the interpolation data of every cloud point (its deformed position is Σ φ_I(θ_p) x_I).
+//
+// Conventions: derivatives are with respect to the parameters (θ1, θ2) of the patch the evaluation point
+// lies in; quadrature weights are dθ1 dθ2 (multiply by |ā1 × ā2|); node I's reference position is
+// reference[I]; ShapeValues::nodes index `nodes`.
+#include <string>
+#include <vector>
+
+#include "core/common/types.h"
+#include "core/param/parameterization.h"
+#include "core/pointcloud/cloud.h"
+#include "core/shell/mls_basis.h"
+#include "core/shell/quadrature.h"
+#include "core/shell/quadtree.h"
+#include "core/shell/reference_surface.h"
+
+namespace ps::shell {
+
+struct DiscretizationOptions {
+  int target_nodes = 500;        // Lua `nodes`
+  double spacing = 0;            // Lua `spacing`: node spacing on the surface; > 0 overrides target_nodes
+  Basis basis = Basis::quadratic;
+  Weight weight = Weight::quartic_spline;
+  double eta = 0;                // support side in cells; 0 = default_eta(basis)
+  int quadrature_order = 3;      // Gauss points per direction per leaf cell
+  int max_level = 12;
+  double min_rcond = 1e-10;
+};
+
+// One simulation node: the centre of its quadtree leaf.
+struct Node {
+  int patch = 0;
+  int cell = -1;                 // leaf index in the quadtree
+  Vec2 theta = Vec2::Zero();
+  double cell_size = 0;          // larger side of its cell (parameter units)
+  Vec2 half_width = Vec2::Zero();  // half sides of its square support: η·cell/2
+};
+
+struct QuadraturePoint {
+  int patch = 0;
+  int cell = -1;
+  Vec2 theta = Vec2::Zero();
+  double weight = 0;             // dθ1 dθ2
+  ShapeValues shape;
+};
+
+// Evaluates φ_I and derivatives at any (patch, θ): finds the nodes whose support covers θ, directly or
+// through a seam's transition map, and runs the MLS kernel. Cheap to copy-construct from the nodes;
+// rebuild it when the node set changes.
+class ShapeFunctions {
+ public:
+  ShapeFunctions() = default;
+  ShapeFunctions(const std::vector<Node>& nodes, const param::Parameterization& param, const MlsOptions& options);
+
+  // Throws ps::Error naming the point when fewer than m nodes cover it or A is singular.
+  ShapeValues evaluate(int patch, const Vec2& theta, int derivatives = 2) const;
+  // The nodes whose support covers (patch, θ), as seen from there (mapped through seams if needed).
+  std::vector<SupportNode> covering(int patch, const Vec2& theta) const;
+  const MlsOptions& options() const { return options_; }
+
+ private:
+  struct Grid {              // per patch: buckets of nodes by support bounding box
+    Vec2 lo = Vec2::Zero();
+    double bin = 1;
+    int nx = 1, ny = 1;
+    std::vector<std::vector<int>> bins;
+  };
+  void gather(int patch, const Vec2& theta_in_patch, const Eigen::Matrix2d& to_patch, bool mapped,
+              const Vec2& theta_eval, const param::Seam* through, std::vector<SupportNode>& out) const;
+
+  std::vector<Node> nodes_;
+  std::vector<Grid> grids_;
+  std::vector<Eigen::AlignedBox2d> domains_;
+  std::vector<param::Seam> seams_;
+  double max_half_width_ = 0;
+  MlsOptions options_;
+};
+
+struct Discretization {
+  DiscretizationOptions options;
+  double eta = 0;                           // the η used
+  Quadtree tree;
+  std::vector<Node> nodes;
+  std::vector<QuadraturePoint> quadrature;
+  std::vector<Vec3> reference;              // X̄_I: x̄(θ) = Σ φ_I(θ) X̄_I
+  std::vector<ShapeValues> cloud_points;    // per cloud point, at its (patch, θ)
+  FitReport fit;                            // reference surface vs the cloud
+  ShapeFunctions shape_functions;
+  double seconds = 0;
+
+  int node_count() const { return int(nodes.size()); }
+  // φ and derivatives anywhere (point loads, constraints at points, stress, fracture).
+  ShapeValues evaluate(int patch, const Vec2& theta, int derivatives = 2) const {
+    return shape_functions.evaluate(patch, theta, derivatives);
+  }
+  // The nodes whose shape function is nonzero at cloud point p.
+  const std::vector<int>& nodes_at_point(int p) const { return cloud_points[std::size_t(p)].nodes; }
+  // Shape values at a set of cloud points (e.g. a Selection), in that order.
+  std::vector<ShapeValues> at_points(const std::vector<int>& cloud_indices) const;
+  // Union of the nodes influencing any of the cloud points, sorted.
+  std::vector<int> nodes_at_points(const std::vector<int>& cloud_indices) const;
+  // Reference position and tangents at shape values: x̄ = Σ N X̄, ā_α = Σ N,α X̄.
+  Vec3 reference_position(const ShapeValues& s) const { return s.interpolate(reference); }
+};
+
+// Builds everything from the cloud and its parameterization (timed; logs counts and the fit error).
+Discretization discretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,
+                          const DiscretizationOptions& options);
+// Rebuilds on a modified tree (after Quadtree::split during fracture): same options, new nodes.
+Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,
+                            const DiscretizationOptions& options, Quadtree tree);
+
+}  // namespace ps::shell
