@@ -102,6 +102,9 @@ std::shared_ptr<T> check_shared(lua_State* L, int idx, const char* type_name, co
   return *p;
 }
 
+// Records ps._types[type_name] = the type's method table (for the documentation test).
+void note_type(lua_State* L, const char* type_name);
+
 // Creates the metatable of a type: __index = methods, __gc destroys the shared_ptr, __name = type_name.
 // Registers the type's method names in ps._types[type_name] so the documentation test can list them.
 template <class T>
@@ -117,6 +120,7 @@ void register_type(lua_State* L, const char* type_name, const luaL_Reg* methods)
   });
   lua_setfield(L, -2, "__gc");
   lua_pop(L, 1);
+  note_type(L, type_name);
 }
 
 // Adds fields to the global `ps` table (creating sub-tables like "shapes" on demand).

@@ -66,15 +66,13 @@ class Lazy {
         return entries_.front().value;
       }
     }
-    Entry e{key, T{}, 0};
     {
       log::ScopedTimer timer(name_, report_at_);
-      e.value = compute();
+      entries_.push_front(Entry{key, compute(), 0});
     }
     count_stage(name_);
-    e.version = next_stage_version();
-    version_ = e.version;
-    entries_.push_front(std::move(e));
+    entries_.front().version = next_stage_version();
+    version_ = entries_.front().version;
     while (entries_.size() > capacity_) entries_.pop_back();
     return entries_.front().value;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Small vocabulary types shared by every stage.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 namespace ps {

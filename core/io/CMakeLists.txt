@@ -1,0 +1,8 @@
+add_library(ps_io STATIC
+  point_data.cpp
+  read_points.cpp
+  read_cgal.cpp
+  read_vtk.cpp
+  vtp.cpp)
+target_link_libraries(ps_io PUBLIC ps_common PRIVATE CGAL::CGAL
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry pointshell_warnings)

@@ -1,0 +1,15 @@
+#pragma once
+// Format back ends of read_points / write_points (internal to core/io).
+#include <string>
+
+#include "core/io/point_data.h"
+
+namespace ps::io {
+
+// PLY (ascii/binary), OFF and XYZ through CGAL's point-set IO.
+PointData read_with_cgal(const std::string& path, const std::string& format);
+void write_with_cgal(const std::string& path, const std::string& format, const PointData& data);
+// OBJ vertices (and vertex normals) through VTK's reader.
+PointData read_obj(const std::string& path);
+
+}  // namespace ps::io

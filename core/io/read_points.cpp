@@ -1,0 +1,112 @@
+#include "core/io/read_points.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <unordered_map>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/io/formats.h"
+#include "core/io/vtp.h"
+
+namespace ps::io {
+
+const char* supported_point_formats() { return ".ply, .off, .obj, .xyz, .pts, .vtp"; }
+
+void validate_points(const PointData& data, const std::string& source) {
+  for (std::size_t i = 0; i < data.positions.size(); ++i) {
+    const Vec3& p = data.positions[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Error(source + ": point " + std::to_string(i + 1) + " has a non-finite coordinate (" +
+                  std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")");
+  }
+  if (!data.normals.empty()) {
+    require(data.normals.size() == data.positions.size(),
+            source + ": normals given for " + std::to_string(data.normals.size()) + " of " +
+                std::to_string(data.positions.size()) + " points");
+    for (std::size_t i = 0; i < data.normals.size(); ++i)
+      require(data.normals[i].allFinite(), source + ": normal of point " + std::to_string(i + 1) + " is not finite");
+  }
+}
+
+std::size_t merge_duplicates(PointData& data) {
+  const std::size_t n = data.positions.size();
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](int a, int b) {
+    const Vec3 &p = data.positions[std::size_t(a)], &q = data.positions[std::size_t(b)];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<char> drop(n, 0);
+  std::size_t dropped = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (data.positions[std::size_t(order[k])] == data.positions[std::size_t(order[k - 1])]) {
+      drop[std::size_t(order[k])] = 1;
+      ++dropped;
+    }
+  if (!dropped) return 0;
+  PointData out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (drop[i]) continue;
+    out.positions.push_back(data.positions[i]);
+    if (!data.normals.empty()) out.normals.push_back(data.normals[i]);
+  }
+  // Per-point arrays follow the kept points.
+  for (const Array& a : data.arrays) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!drop[i]) v.insert(v.end(), a.values.begin() + std::ptrdiff_t(i * a.components),
+                             a.values.begin() + std::ptrdiff_t((i + 1) * a.components));
+    out.add(a.name, a.components, std::move(v));
+  }
+  out.lines = std::move(data.lines);
+  data = std::move(out);
+  return dropped;
+}
+
+ReadResult read_points(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  require(!path.empty(), "empty file name");
+  require(fs::exists(path, ec), path + ": no such file");
+  require(!fs::is_directory(path, ec), path + ": is a directory, not a point file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    require(bool(probe), path + ": cannot be read (permission denied?)");
+  }
+  require(fs::file_size(path, ec) > 0, path + ": the file is empty");
+
+  ReadResult r;
+  r.format = file_extension(path);
+  if (r.format == "pts") r.format = "xyz";
+  if (r.format == "ply" || r.format == "off" || r.format == "xyz")
+    r.data = read_with_cgal(path, r.format);
+  else if (r.format == "obj")
+    r.data = read_obj(path);
+  else if (r.format == "vtp")
+    r.data = read_vtp(path);
+  else
+    throw Error(path + ": unknown point format '" + (r.format.empty() ? std::string("(no extension)") : r.format) +
+                "', expected one of: " + supported_point_formats());
+
+  require(!r.data.positions.empty(), path + ": the file holds no points");
+  validate_points(r.data, path);
+  r.duplicates_merged = merge_duplicates(r.data);
+  return r;
+}
+
+void write_points(const std::string& path, const PointData& data) {
+  std::string ext = file_extension(path);
+  if (ext == "vtp") return write_vtp(path, data);
+  if (ext == "ply" || ext == "xyz" || ext == "off") return write_with_cgal(path, ext, data);
+  throw Error(path + ": cannot save points as '" + ext + "', expected one of: .ply, .xyz, .off, .vtp");
+}
+
+}  // namespace ps::io

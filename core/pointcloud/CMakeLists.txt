@@ -1,0 +1,10 @@
+add_library(ps_pointcloud STATIC
+  cloud.cpp
+  knn.cpp
+  normals.cpp
+  boundary.cpp
+  sampling.cpp
+  shapes.cpp
+  selection.cpp)
+target_include_directories(ps_pointcloud SYSTEM PUBLIC ${NANOFLANN_INCLUDE_DIR})
+target_link_libraries(ps_pointcloud PUBLIC ps_common ps_io PRIVATE CGAL::CGAL pointshell_warnings)

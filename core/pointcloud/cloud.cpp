@@ -1,0 +1,132 @@
+#include "core/pointcloud/cloud.h"
+
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+#include "core/common/error.h"
+
+namespace ps::pointcloud {
+
+Cloud::Cloud(Points positions, Points normals) : positions_(std::move(positions)), given_normals_(std::move(normals)) {
+  require(given_normals_.empty() || given_normals_.size() == positions_.size(),
+          "normals given for " + std::to_string(given_normals_.size()) + " of " + std::to_string(positions_.size()) +
+              " points");
+  for (auto& n : given_normals_) {
+    double len = n.norm();
+    n = len > 0 ? Vec3(n / len) : Vec3(0, 0, 1);
+  }
+}
+
+std::uint64_t Cloud::fingerprint() const {
+  // FNV-1a over the coordinate bytes: identical clouds (same points, same order) match.
+  std::uint64_t h = 1469598103934665603ull;
+  for (const Vec3& p : positions_) {
+    unsigned char bytes[sizeof(double) * 3];
+    std::memcpy(bytes, p.data(), sizeof bytes);
+    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+  }
+  return h ^ positions_.size();
+}
+
+const KdTree& Cloud::tree() const {
+  require(!positions_.empty(), "the cloud is empty");
+  return tree_.get(StageKey(), [&] { return KdTree(positions_); });
+}
+
+const Neighbours& Cloud::neighbours(int k) const {
+  StageKey key;
+  key.add("k", k);
+  return neighbours_.get(key, [&] { return compute_neighbours(tree(), positions_, k); });
+}
+
+const Points& Cloud::normals() const {
+  if (!given_normals_.empty() && !normals_estimated_explicitly_) return given_normals_;
+  StageKey key;
+  key.add("k", normal_options_.k).add("method", normal_options_.method);
+  return normals_.get(key, [&] { return pointcloud::estimate_normals(positions_, normal_options_); });
+}
+
+void Cloud::estimate_normals(const NormalOptions& options) {
+  normal_options_ = options;
+  normals_estimated_explicitly_ = true;
+  normals();
+}
+
+Frame frame_from_normal(const Vec3& n) {
+  Vec3 a = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  Vec3 t1 = (a - a.dot(n) * n).normalized();
+  return Frame{t1, n.cross(t1), n};
+}
+
+const std::vector<Frame>& Cloud::frames() const {
+  const Points& n = normals();
+  StageKey key;
+  key.add("normals", normals_given() && !normals_estimated_explicitly_ ? 0 : normals_.version());
+  return frames_.get(key, [&] {
+    std::vector<Frame> f(n.size());
+    for (std::size_t i = 0; i < n.size(); ++i) f[i] = frame_from_normal(n[i]);
+    return f;
+  });
+}
+
+double Cloud::spacing() const {
+  return spacing_.get(StageKey(), [&] {
+    require(positions_.size() >= 2, "the spacing of a cloud needs at least 2 points");
+    double sum = 0;
+    for (const Vec3& p : positions_) {
+      std::vector<double> d2;
+      tree().knn(p, 2, &d2);
+      sum += std::sqrt(d2.back());
+    }
+    return sum / double(positions_.size());
+  });
+}
+
+void Cloud::set_boundary_options(const BoundaryOptions& options) {
+  require(options.k >= 4, "boundary detection needs k >= 4 neighbours");
+  require(options.angle_gap > 0 && options.angle_gap < 2 * M_PI, "boundary angle gap must be in (0, 2π)");
+  boundary_options_ = options;
+}
+
+const BoundaryLoops& Cloud::boundaries() const {
+  const Points& n = normals();
+  StageKey key;
+  key.add("k", boundary_options_.k)
+      .add("gap", boundary_options_.angle_gap)
+      .add("min", boundary_options_.min_loop_points)
+      .add("normals", normals_given() && !normals_estimated_explicitly_ ? 0 : normals_.version());
+  return boundaries_.get(key, [&] {
+    return detect_boundaries(positions_, n, neighbours(boundary_options_.k), boundary_options_);
+  });
+}
+
+Cloud Cloud::subset(const std::vector<int>& keep) const {
+  Points p, n;
+  p.reserve(keep.size());
+  bool with_normals = !given_normals_.empty() || normals_.ready(StageKey().add("k", normal_options_.k).add("method", normal_options_.method));
+  const Points* src = with_normals ? &normals() : nullptr;
+  for (int i : keep) {
+    require(i >= 0 && std::size_t(i) < size(), "subset index out of range");
+    p.push_back(positions_[std::size_t(i)]);
+    if (src) n.push_back((*src)[std::size_t(i)]);
+  }
+  Cloud out(std::move(p), std::move(n));
+  out.normal_options_ = normal_options_;
+  out.boundary_options_ = boundary_options_;
+  return out;
+}
+
+Cloud Cloud::cut_hole(const Vec3& center, double radius) const {
+  require(radius > 0, "cut_hole radius must be positive");
+  std::vector<int> keep;
+  keep.reserve(size());
+  double r2 = radius * radius;
+  for (std::size_t i = 0; i < size(); ++i)
+    if ((positions_[i] - center).squaredNorm() > r2) keep.push_back(int(i));
+  require(keep.size() < size(), "cut_hole removed no point: the ball misses the cloud");
+  require(!keep.empty(), "cut_hole removed every point");
+  return subset(keep);
+}
+
+}  // namespace ps::pointcloud

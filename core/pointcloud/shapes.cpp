@@ -1,0 +1,244 @@
+#include "core/pointcloud/shapes.h"
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "core/common/error.h"
+#include "core/pointcloud/sampling.h"
+
+namespace ps::pointcloud::shapes {
+
+namespace {
+
+using Rng = std::mt19937_64;
+double uniform(Rng& g, double a, double b) { return std::uniform_real_distribution<double>(a, b)(g); }
+
+constexpr int kOversampling = 4;  // candidates per kept point for sample elimination
+
+// A parametric description: area-uniform random points, the analytic normal, the area, and the boundary
+// curves (each a function of t in [0, 1) and its length).
+struct Surface {
+  std::function<Vec3(Rng&)> sample;
+  std::function<Vec3(const Vec3&)> normal;
+  double area = 0;
+  std::vector<std::pair<std::function<Vec3(double)>, double>> boundary;
+};
+
+void check_sampling(const Sampling& s, const char* what) {
+  require(s.n >= 10, std::string(what) + ": n must be at least 10 points (got " + std::to_string(s.n) + ")");
+  require(s.n <= 50000000, std::string(what) + ": n is too large");
+}
+
+Cloud generate(const Surface& surf, const Sampling& s) {
+  Rng rng(s.seed);
+  // Spacing of a hexagonal lattice with n points on this area; boundary curves are sampled a little
+  // denser than that since a boundary point has half the neighbours.
+  double h = std::sqrt(2.0 * surf.area / (std::sqrt(3.0) * s.n));
+  Points cand;
+  for (const auto& [curve, length] : surf.boundary) {
+    int m = std::max(3, int(std::lround(length / h)));
+    for (int i = 0; i < m; ++i) cand.push_back(curve((i + 0.5) / m));
+  }
+  std::size_t fixed = cand.size();
+  require(fixed < std::size_t(s.n) / 2, "too few points for the boundary of this shape: increase n");
+  std::size_t interior = std::size_t(s.n) - fixed;
+  for (std::size_t i = 0; i < kOversampling * interior; ++i) cand.push_back(surf.sample(rng));
+  std::vector<int> keep = eliminate_samples(cand, fixed, std::size_t(s.n), surf.area);
+  Points p, n;
+  p.reserve(keep.size());
+  n.reserve(keep.size());
+  for (int i : keep) {
+    p.push_back(cand[std::size_t(i)]);
+    n.push_back(surf.normal(p.back()));
+  }
+  return Cloud(std::move(p), std::move(n));
+}
+
+}  // namespace
+
+Cloud sphere(double radius, const Sampling& s) {
+  check_sampling(s, "sphere");
+  require(radius > 0, "sphere: radius must be positive");
+  Surface f;
+  f.area = 4 * M_PI * radius * radius;
+  f.sample = [=](Rng& g) {
+    std::normal_distribution<double> nd;
+    Vec3 v(nd(g), nd(g), nd(g));
+    while (v.norm() < 1e-9) v = Vec3(nd(g), nd(g), nd(g));
+    return Vec3(radius * v.normalized());
+  };
+  f.normal = [](const Vec3& p) { return Vec3(p.normalized()); };
+  return generate(f, s);
+}
+
+Cloud torus(double R, double r, const Sampling& s) {
+  check_sampling(s, "torus");
+  require(r > 0 && R > r, "torus: need R > r > 0 (got R = " + std::to_string(R) + ", r = " + std::to_string(r) + ")");
+  Surface f;
+  f.area = 4 * M_PI * M_PI * R * r;
+  f.sample = [=](Rng& g) {
+    // Area element (R + r cos v) du dv: rejection sampling in v.
+    double u = uniform(g, 0, 2 * M_PI), v;
+    do v = uniform(g, 0, 2 * M_PI);
+    while (uniform(g, 0, R + r) > R + r * std::cos(v));
+    return Vec3((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+  };
+  f.normal = [=](const Vec3& p) {
+    Vec3 c(p.x(), p.y(), 0);
+    c = R * c.normalized();
+    return Vec3((p - c).normalized());
+  };
+  return generate(f, s);
+}
+
+Cloud cylinder(double radius, double length, const Sampling& s) {
+  check_sampling(s, "cylinder");
+  require(radius > 0 && length > 0, "cylinder: radius and length must be positive");
+  Surface f;
+  f.area = 2 * M_PI * radius * length;
+  f.sample = [=](Rng& g) {
+    double a = uniform(g, 0, 2 * M_PI);
+    return Vec3(radius * std::cos(a), radius * std::sin(a), uniform(g, -length / 2, length / 2));
+  };
+  f.normal = [](const Vec3& p) { return Vec3(Vec3(p.x(), p.y(), 0).normalized()); };
+  for (double z : {-length / 2, length / 2})
+    f.boundary.emplace_back(
+        [=](double t) { return Vec3(radius * std::cos(2 * M_PI * t), radius * std::sin(2 * M_PI * t), z); },
+        2 * M_PI * radius);
+  return generate(f, s);
+}
+
+Cloud plate(double width, double height, const Sampling& s) {
+  check_sampling(s, "plate");
+  require(width > 0 && height > 0, "plate: width and height must be positive");
+  Surface f;
+  f.area = width * height;
+  double a = width / 2, b = height / 2;
+  f.sample = [=](Rng& g) { return Vec3(uniform(g, -a, a), uniform(g, -b, b), 0); };
+  f.normal = [](const Vec3&) { return Vec3(0, 0, 1); };
+  // The perimeter as one closed curve, corners included.
+  double per = 2 * (width + height);
+  f.boundary.emplace_back(
+      [=](double t) {
+        double d = t * per;
+        if (d < width) return Vec3(-a + d, -b, 0);
+        d -= width;
+        if (d < height) return Vec3(a, -b + d, 0);
+        d -= height;
+        if (d < width) return Vec3(a - d, b, 0);
+        d -= width;
+        return Vec3(-a, b - d, 0);
+      },
+      per);
+  return generate(f, s);
+}
+
+Cloud hemisphere(double radius, double hole_deg, const Sampling& s) {
+  check_sampling(s, "hemisphere");
+  require(radius > 0, "hemisphere: radius must be positive");
+  require(hole_deg >= 0 && hole_deg < 90, "hemisphere: hole_deg must be in [0, 90)");
+  double ztop = radius * std::cos(hole_deg * M_PI / 180);
+  Surface f;
+  f.area = 2 * M_PI * radius * ztop;  // Archimedes: area is uniform in z
+  f.sample = [=](Rng& g) {
+    double z = uniform(g, 0, ztop), a = uniform(g, 0, 2 * M_PI), rho = std::sqrt(radius * radius - z * z);
+    return Vec3(rho * std::cos(a), rho * std::sin(a), z);
+  };
+  f.normal = [](const Vec3& p) { return Vec3(p.normalized()); };
+  f.boundary.emplace_back(
+      [=](double t) { return Vec3(radius * std::cos(2 * M_PI * t), radius * std::sin(2 * M_PI * t), 0); },
+      2 * M_PI * radius);
+  if (hole_deg > 0) {
+    double rho = std::sqrt(radius * radius - ztop * ztop);
+    f.boundary.emplace_back(
+        [=](double t) { return Vec3(rho * std::cos(2 * M_PI * t), rho * std::sin(2 * M_PI * t), ztop); },
+        2 * M_PI * rho);
+  }
+  return generate(f, s);
+}
+
+Cloud cylindrical_panel(double radius, double length, double angle_deg, const Sampling& s) {
+  check_sampling(s, "cylindrical_panel");
+  require(radius > 0 && length > 0, "cylindrical_panel: radius and length must be positive");
+  require(angle_deg > 0 && angle_deg < 360, "cylindrical_panel: angle_deg must be in (0, 360)");
+  double half = angle_deg * M_PI / 360, L2 = length / 2;
+  auto at = [=](double x, double phi) { return Vec3(x, radius * std::sin(phi), radius * std::cos(phi)); };
+  Surface f;
+  f.area = 2 * half * radius * length;
+  f.sample = [=](Rng& g) { return at(uniform(g, -L2, L2), uniform(g, -half, half)); };
+  f.normal = [](const Vec3& p) { return Vec3(Vec3(0, p.y(), p.z()).normalized()); };
+  double arc = 2 * half * radius, per = 2 * (length + arc);
+  f.boundary.emplace_back(
+      [=](double t) {
+        double d = t * per;
+        if (d < length) return at(-L2 + d, -half);
+        d -= length;
+        if (d < arc) return at(L2, -half + d / radius);
+        d -= arc;
+        if (d < length) return at(L2 - d, half);
+        d -= length;
+        return at(-L2, half - d / radius);
+      },
+      per);
+  return generate(f, s);
+}
+
+Cloud double_torus(double R, double r, const Sampling& s) {
+  check_sampling(s, "double_torus");
+  require(r > 0 && R > 2 * r, "double_torus: need R > 2r > 0");
+  const double c = R - r / 4;  // centres at ±c: the tubes overlap by r/2 at x = 0
+  const double k = 0.2 * r;    // smoothing length of the union
+  // Smooth union of the two tori's signed distances (a log-sum-exp minimum). Its gradient has norm ≈ 1
+  // away from the fused middle, so Newton steps project nearby points onto it.
+  auto sdf = [=](const Vec3& p) {
+    auto d = [&](double cx) {
+      double q = std::hypot(p.x() - cx, p.y()) - R;
+      return std::hypot(q, p.z()) - r;
+    };
+    double a = d(-c), b = d(c), m = std::min(a, b);
+    return m - k * std::log(std::exp(-(a - m) / k) + std::exp(-(b - m) / k));
+  };
+  auto grad = [=](const Vec3& p) {
+    const double e = 1e-6 * r;
+    Vec3 g;
+    for (int i = 0; i < 3; ++i) {
+      Vec3 a = p, b = p;
+      a[i] += e;
+      b[i] -= e;
+      g[i] = (sdf(a) - sdf(b)) / (2 * e);
+    }
+    return g;
+  };
+  auto project = [=](Vec3 p) {
+    for (int it = 0; it < 30; ++it) {
+      double v = sdf(p);
+      Vec3 g = grad(p);
+      p -= v * g / g.squaredNorm();
+      if (std::abs(v) < 1e-12 * R) break;
+    }
+    return p;
+  };
+  // Points uniform in a thin band around the surface, projected onto it: area-uniform to first order.
+  const double band = 0.05 * r;
+  const Vec3 lo(-c - R - r, -R - r, -r), hi(c + R + r, R + r, r);
+  Rng est(s.seed ^ 0x9e3779b97f4a7c15ull);
+  std::size_t inside = 0, total = 400000;
+  for (std::size_t i = 0; i < total; ++i) {
+    Vec3 p(uniform(est, lo.x(), hi.x()), uniform(est, lo.y(), hi.y()), uniform(est, lo.z(), hi.z()));
+    if (std::abs(sdf(p)) < band) ++inside;
+  }
+  double volume = (hi - lo).prod();
+  Surface f;
+  f.area = double(inside) / double(total) * volume / (2 * band);
+  f.sample = [=](Rng& g) {
+    for (;;) {
+      Vec3 p(uniform(g, lo.x(), hi.x()), uniform(g, lo.y(), hi.y()), uniform(g, lo.z(), hi.z()));
+      if (std::abs(sdf(p)) < band) return project(p);
+    }
+  };
+  f.normal = [=](const Vec3& p) { return Vec3(grad(p).normalized()); };
+  return generate(f, s);
+}
+
+}  // namespace ps::pointcloud::shapes

@@ -1,0 +1,311 @@
+#include "scripting/lua_runtime.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace ps::lua {
+
+namespace {
+// A Lua error raised by a callback and caught by call_lua: re-raised as is (it already has a position).
+class LuaCallbackError : public ps::Error {
+ public:
+  using ps::Error::Error;
+};
+
+std::string type_of(lua_State* L, int idx) { return luaL_typename(L, idx); }
+}  // namespace
+
+int guarded(lua_State* L, const char* fname, const std::function<int()>& body) {
+  bool failed = false;
+  {
+    try {
+      return body();
+    } catch (const LuaCallbackError& e) {
+      lua_pushstring(L, e.what());
+      failed = true;
+    } catch (const std::exception& e) {
+      lua_pushfstring(L, "%s: %s", fname, e.what());
+      failed = true;
+    } catch (...) {
+      lua_pushfstring(L, "%s: unknown error", fname);
+      failed = true;
+    }
+  }
+  // Every C++ object of this call is destroyed here: raising the Lua error (a longjmp) is now safe.
+  (void)failed;
+  return lua_error(L);
+}
+
+double check_number(lua_State* L, int idx, const char* what) {
+  int isnum = 0;
+  double v = lua_tonumberx(L, idx, &isnum);
+  if (!isnum) throw ArgError(std::string(what) + " must be a number (got " + type_of(L, idx) + ")");
+  if (!std::isfinite(v)) throw ArgError(std::string(what) + " must be finite");
+  return v;
+}
+
+long long check_integer(lua_State* L, int idx, const char* what) {
+  int isnum = 0;
+  lua_Integer v = lua_tointegerx(L, idx, &isnum);
+  if (!isnum) {
+    if (lua_type(L, idx) == LUA_TNUMBER) throw ArgError(std::string(what) + " must be an integer");
+    throw ArgError(std::string(what) + " must be an integer (got " + type_of(L, idx) + ")");
+  }
+  return v;
+}
+
+std::string check_string(lua_State* L, int idx, const char* what) {
+  if (lua_type(L, idx) != LUA_TSTRING) throw ArgError(std::string(what) + " must be a string (got " + type_of(L, idx) + ")");
+  std::size_t len = 0;
+  const char* s = lua_tolstring(L, idx, &len);
+  return std::string(s, len);
+}
+
+bool check_boolean(lua_State* L, int idx, const char* what) {
+  if (lua_type(L, idx) != LUA_TBOOLEAN) throw ArgError(std::string(what) + " must be a boolean (got " + type_of(L, idx) + ")");
+  return lua_toboolean(L, idx) != 0;
+}
+
+namespace {
+template <int N>
+Eigen::Matrix<double, N, 1> check_vec(lua_State* L, int idx, const char* what) {
+  idx = lua_absindex(L, idx);
+  const char* form = N == 3 ? "{x, y, z}" : "{u, v}";
+  if (lua_type(L, idx) != LUA_TTABLE)
+    throw ArgError(std::string(what) + " must be a table " + form + " (got " + type_of(L, idx) + ")");
+  if (lua_rawlen(L, idx) != std::size_t(N))
+    throw ArgError(std::string(what) + " must have " + std::to_string(N) + " numbers " + form);
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) {
+    lua_rawgeti(L, idx, i + 1);
+    int isnum = 0;
+    double x = lua_tonumberx(L, -1, &isnum);
+    lua_pop(L, 1);
+    if (!isnum || !std::isfinite(x))
+      throw ArgError(std::string(what) + " must have " + std::to_string(N) + " finite numbers " + form);
+    v[i] = x;
+  }
+  return v;
+}
+}  // namespace
+
+Vec3 check_vec3(lua_State* L, int idx, const char* what) { return check_vec<3>(L, idx, what); }
+Vec2 check_vec2(lua_State* L, int idx, const char* what) { return check_vec<2>(L, idx, what); }
+
+int check_index(lua_State* L, int idx, std::size_t count, const char* what) {
+  long long i = check_integer(L, idx, what);
+  if (i < 1 || std::size_t(i) > count)
+    throw ArgError(std::string(what) + " " + std::to_string(i) + " is out of range 1.." + std::to_string(count));
+  return int(i - 1);
+}
+
+std::vector<int> check_index_list(lua_State* L, int idx, std::size_t count, const char* what) {
+  idx = lua_absindex(L, idx);
+  if (lua_type(L, idx) != LUA_TTABLE) throw ArgError(std::string(what) + " must be a list of indices (got " + type_of(L, idx) + ")");
+  std::vector<int> out;
+  std::size_t n = lua_rawlen(L, idx);
+  out.reserve(n);
+  for (std::size_t i = 1; i <= n; ++i) {
+    lua_rawgeti(L, idx, lua_Integer(i));
+    int isnum = 0;
+    lua_Integer v = lua_tointegerx(L, -1, &isnum);
+    lua_pop(L, 1);
+    if (!isnum) throw ArgError(std::string(what) + "[" + std::to_string(i) + "] must be an integer index");
+    if (v < 1 || std::size_t(v) > count)
+      throw ArgError(std::string(what) + "[" + std::to_string(i) + "] = " + std::to_string(v) + " is out of range 1.." +
+                     std::to_string(count));
+    out.push_back(int(v - 1));
+  }
+  return out;
+}
+
+void check_function(lua_State* L, int idx, const char* what) {
+  if (lua_type(L, idx) != LUA_TFUNCTION) throw ArgError(std::string(what) + " must be a function (got " + type_of(L, idx) + ")");
+}
+
+bool is_none_or_nil(lua_State* L, int idx) { return lua_isnoneornil(L, idx); }
+
+void check_max_args(lua_State* L, int n) {
+  if (lua_gettop(L) > n)
+    throw ArgError("expected at most " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") + ", got " +
+                   std::to_string(lua_gettop(L)));
+}
+
+void push_vec3(lua_State* L, const Vec3& v) {
+  lua_createtable(L, 3, 0);
+  for (int i = 0; i < 3; ++i) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+void push_vec2(lua_State* L, const Vec2& v) {
+  lua_createtable(L, 2, 0);
+  for (int i = 0; i < 2; ++i) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+void push_index_list(lua_State* L, const std::vector<int>& zero_based) {
+  lua_createtable(L, int(zero_based.size()), 0);
+  for (std::size_t i = 0; i < zero_based.size(); ++i) {
+    lua_pushinteger(L, zero_based[i] + 1);
+    lua_rawseti(L, -2, lua_Integer(i + 1));
+  }
+}
+
+void set_field(lua_State* L, const char* name, double value) {
+  if (std::floor(value) == value && std::abs(value) < 9e15)
+    lua_pushinteger(L, lua_Integer(value));
+  else
+    lua_pushnumber(L, value);
+  lua_setfield(L, -2, name);
+}
+void set_field(lua_State* L, const char* name, const std::string& value) {
+  lua_pushlstring(L, value.data(), value.size());
+  lua_setfield(L, -2, name);
+}
+void set_field_vec3(lua_State* L, const char* name, const Vec3& v) {
+  push_vec3(L, v);
+  lua_setfield(L, -2, name);
+}
+
+// === Options
+
+Options::Options(lua_State* L, int idx, std::initializer_list<const char*> allowed) : L_(L), idx_(0) {
+  if (lua_isnoneornil(L, idx)) return;
+  idx = lua_absindex(L, idx);
+  if (lua_type(L, idx) != LUA_TTABLE)
+    throw ArgError(std::string("options must be a table (got ") + luaL_typename(L, idx) + ")");
+  idx_ = idx;
+  lua_pushnil(L);
+  while (lua_next(L, idx) != 0) {
+    lua_pop(L, 1);  // value
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      lua_pop(L, 1);
+      throw ArgError("option names must be strings");
+    }
+    std::string key = lua_tostring(L, -1);
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) {
+      lua_pop(L, 1);
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      throw ArgError("unknown option '" + key + "' (valid options: " + (list.empty() ? "none" : list) + ")");
+    }
+  }
+}
+
+int Options::push(const char* name) const {
+  if (!idx_) {
+    lua_pushnil(L_);
+    return LUA_TNIL;
+  }
+  return lua_getfield(L_, idx_, name);
+}
+
+bool Options::has(const char* name) const {
+  int t = push(name);
+  lua_pop(L_, 1);
+  return t != LUA_TNIL;
+}
+
+namespace {
+struct Popper {
+  lua_State* L;
+  ~Popper() { lua_pop(L, 1); }
+};
+}  // namespace
+
+double Options::number(const char* name, double fallback) const {
+  if (push(name) == LUA_TNIL) return lua_pop(L_, 1), fallback;
+  Popper p{L_};
+  return check_number(L_, -1, (std::string("option ") + name).c_str());
+}
+
+long long Options::integer(const char* name, long long fallback) const {
+  if (push(name) == LUA_TNIL) return lua_pop(L_, 1), fallback;
+  Popper p{L_};
+  return check_integer(L_, -1, (std::string("option ") + name).c_str());
+}
+
+bool Options::boolean(const char* name, bool fallback) const {
+  if (push(name) == LUA_TNIL) return lua_pop(L_, 1), fallback;
+  Popper p{L_};
+  return check_boolean(L_, -1, (std::string("option ") + name).c_str());
+}
+
+std::string Options::string(const char* name, const std::string& fallback) const {
+  if (push(name) == LUA_TNIL) return lua_pop(L_, 1), fallback;
+  Popper p{L_};
+  return check_string(L_, -1, (std::string("option ") + name).c_str());
+}
+
+std::string Options::choice(const char* name, const std::string& fallback, std::initializer_list<const char*> choices) const {
+  std::string v = string(name, fallback);
+  std::string list;
+  for (const char* c : choices) {
+    if (v == c) return v;
+    list += std::string(list.empty() ? "" : ", ") + c;
+  }
+  throw ArgError("invalid " + std::string(name) + " '" + v + "', expected one of: " + list);
+}
+
+Vec3 Options::vec3(const char* name, const Vec3& fallback) const {
+  if (push(name) == LUA_TNIL) return lua_pop(L_, 1), fallback;
+  Popper p{L_};
+  return check_vec3(L_, -1, (std::string("option ") + name).c_str());
+}
+
+// === Registration
+
+void register_functions(lua_State* L, const char* subtable, const luaL_Reg* fns) {
+  lua_getglobal(L, "ps");
+  if (subtable) {
+    if (lua_getfield(L, -1, subtable) != LUA_TTABLE) {
+      lua_pop(L, 1);
+      lua_newtable(L);
+      lua_pushvalue(L, -1);
+      lua_setfield(L, -3, subtable);
+    }
+  }
+  luaL_setfuncs(L, fns, 0);
+  lua_pop(L, subtable ? 2 : 1);
+}
+
+void call_lua(lua_State* L, int fidx, int nargs, int nresults) {
+  // The function must sit below its arguments: copy it there.
+  fidx = lua_absindex(L, fidx);
+  lua_pushvalue(L, fidx);
+  lua_insert(L, -(nargs + 1));
+  int rc = lua_pcall(L, nargs, nresults, 0);
+  if (rc != LUA_OK) {
+    std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in a Lua callback";
+    lua_pop(L, 1);
+    throw LuaCallbackError(msg);
+  }
+}
+
+}  // namespace ps::lua
+
+namespace ps::lua {
+void note_type(lua_State* L, const char* type_name) {
+  lua_getglobal(L, "ps");
+  if (lua_type(L, -1) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (lua_getfield(L, -1, "_types") != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, -3, "_types");
+  }
+  luaL_getmetatable(L, type_name);
+  lua_getfield(L, -1, "__index");
+  lua_setfield(L, -3, type_name);
+  lua_pop(L, 3);
+}
+}  // namespace ps::lua

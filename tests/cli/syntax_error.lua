@@ -1,0 +1,3 @@
+-- A script with a syntax error.
+local x = 1
+local y = = 2

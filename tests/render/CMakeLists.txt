@@ -1,0 +1,2 @@
+add_executable(render_scratch scratch_main.cpp)
+target_link_libraries(render_scratch PRIVATE ps_render ps_pointcloud)
