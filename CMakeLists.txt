@@ -12,6 +12,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(POINTSHELL_TESTS "Build the tests" ON)
+# The optional pipeline stages to build (all by default). A developer working on one stage can leave
+# out the others: -DPOINTSHELL_STAGES="param".
+set(POINTSHELL_STAGES "param;shell;fracture;render" CACHE STRING "Pipeline stages to build after point clouds")
 
 # Warnings as an interface target, linked PRIVATE by every project target.
 add_library(pointshell_warnings INTERFACE)

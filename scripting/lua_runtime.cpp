@@ -24,10 +24,14 @@ int guarded(lua_State* L, const char* fname, const std::function<int()>& body) {
       lua_pushstring(L, e.what());
       failed = true;
     } catch (const std::exception& e) {
+      luaL_where(L, 1);  // "script.lua:12: " of the calling Lua code
       lua_pushfstring(L, "%s: %s", fname, e.what());
+      lua_concat(L, 2);
       failed = true;
     } catch (...) {
+      luaL_where(L, 1);
       lua_pushfstring(L, "%s: unknown error", fname);
+      lua_concat(L, 2);
       failed = true;
     }
   }

@@ -21,7 +21,7 @@ function(pointshell_gtest name)
     ENVIRONMENT "DISPLAY=" FIXTURES_REQUIRED cgal_data)
 endfunction()
 
-foreach(dir common io pointcloud param shell fracture render)
+foreach(dir common io pointcloud ${POINTSHELL_STAGES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -2,6 +2,7 @@ add_library(ps_io STATIC
   point_data.cpp
   read_points.cpp
   read_cgal.cpp
+  read_text.cpp
   read_vtk.cpp
   vtp.cpp)
 target_link_libraries(ps_io PUBLIC ps_common PRIVATE CGAL::CGAL

@@ -6,7 +6,10 @@
 
 namespace ps::io {
 
-// PLY (ascii/binary), OFF and XYZ through CGAL's point-set IO.
+// OFF vertices and XYZ/PTS lines (hand-read: see read_text.cpp for why).
+PointData read_off(const std::string& path);
+PointData read_xyz(const std::string& path);
+// PLY (ascii/binary) through CGAL's point-set IO; writers for PLY, OFF and XYZ.
 PointData read_with_cgal(const std::string& path, const std::string& format);
 void write_with_cgal(const std::string& path, const std::string& format, const PointData& data);
 // OBJ vertices (and vertex normals) through VTK's reader.

@@ -4,6 +4,7 @@
 #include <CGAL/Point_set_3/IO.h>
 
 #include <fstream>
+#include <iostream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -21,18 +22,12 @@ PointData read_with_cgal(const std::string& path, const std::string& format) {
   bool ok = false;
   std::ifstream in(path, std::ios::binary);
   require(bool(in), path + ": cannot be read");
-  if (format == "ply")
-    ok = CGAL::IO::read_PLY(in, set);
-  else if (format == "off")
-    ok = CGAL::IO::read_OFF(in, set);
-  else
-    ok = CGAL::IO::read_XYZ(in, set);
-  if (!ok) {
-    std::string why = format == "ply" ? "not a valid PLY file, or truncated"
-                                      : format == "off" ? "not a valid OFF file, or truncated"
-                                                        : "not a valid XYZ file (expected lines 'x y z [nx ny nz]')";
-    throw Error(path + ": " + why);
-  }
+  require(format == "ply", "read_with_cgal reads PLY only");
+  // CGAL prints parse errors on std::cerr; silence that: the message we throw says it.
+  std::streambuf* old = std::cerr.rdbuf(nullptr);
+  ok = CGAL::IO::read_PLY(in, set);
+  std::cerr.rdbuf(old);
+  require(ok, path + ": not a valid PLY file, or truncated");
   PointData d;
   d.positions.reserve(set.size());
   for (auto it = set.begin(); it != set.end(); ++it) {

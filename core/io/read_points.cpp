@@ -86,8 +86,12 @@ ReadResult read_points(const std::string& path) {
   ReadResult r;
   r.format = file_extension(path);
   if (r.format == "pts") r.format = "xyz";
-  if (r.format == "ply" || r.format == "off" || r.format == "xyz")
+  if (r.format == "ply")
     r.data = read_with_cgal(path, r.format);
+  else if (r.format == "off")
+    r.data = read_off(path);
+  else if (r.format == "xyz")
+    r.data = read_xyz(path);
   else if (r.format == "obj")
     r.data = read_obj(path);
   else if (r.format == "vtp")

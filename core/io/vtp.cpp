@@ -14,6 +14,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -97,11 +98,26 @@ void write_vtp(const std::string& path, const PointData& data) {
 PointData read_vtp(const std::string& path) {
   std::error_code ec;
   require(std::filesystem::exists(path, ec), path + ": no such file");
+  {
+    // VTK's XML reader reports a truncated file as an empty data set, not as an error: a complete VTK
+    // XML file always ends with its closing tag, so check for it.
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    require(bool(in), path + ": cannot be read");
+    std::streamoff size = in.tellg();
+    std::streamoff back = std::min<std::streamoff>(size, 256);
+    std::string tail(std::size_t(back), '\0');
+    in.seekg(size - back);
+    in.read(tail.data(), back);
+    require(tail.find("</VTKFile>") != std::string::npos,
+            path + ": cannot be read (truncated VTK XML file: no closing </VTKFile>)");
+  }
   vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
   VtkErrorCatcher errors(reader);
+  require(reader->CanReadFile(path.c_str()) == 1, path + ": cannot be read (not a VTK XML PolyData file)");
+  reader->SetFileName(path.c_str());
   reader->Update();
   errors.throw_if_failed(path);
+  require(reader->GetErrorCode() == 0, path + ": cannot be read (corrupt or truncated VTK XML file)");
   vtkPolyData* poly = reader->GetOutput();
   require(poly != nullptr, path + ": cannot be read");
   // Points that belong to polylines come after the vertices; read the vertices as the cloud.

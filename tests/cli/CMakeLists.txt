@@ -5,7 +5,7 @@ set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 # pointshell_cli_test(NAME EXIT code [STDERR regex] [STDOUT regex] ARGS ...)
 function(pointshell_cli_test name)
   cmake_parse_arguments(T "" "EXIT;STDERR;STDOUT" "ARGS" ${ARGN})
-  string(REPLACE ";" "\\;" args "${T_ARGS}")
+  string(REPLACE ";" "|" args "${T_ARGS}")
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pointshell> "-DARGS=${args}"
     -DEXIT=${T_EXIT} "-DSTDERR_MATCH=${T_STDERR}" "-DSTDOUT_MATCH=${T_STDOUT}" -DWORKDIR=${WORK}/${name} -P ${RUN})
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT

@@ -1,6 +1,7 @@
 # Runs a command and checks its exit status and output:
 #   cmake -DEXE=... -DARGS="a;b" -DEXIT=1 -DSTDERR_MATCH=regex -DSTDOUT_MATCH=regex -DWORKDIR=... -P run_expect.cmake
 # Also checks that stderr never reports a crash.
+string(REPLACE "|" ";" ARGS "${ARGS}")
 if(WORKDIR)
   file(MAKE_DIRECTORY ${WORKDIR})
 else()
