@@ -1,0 +1,10 @@
+# Global conformal parameterization (paper §3). Sources of param-core and param-topology: one per line.
+add_library(ps_param STATIC
+  operators.cpp
+  laplacian.cpp
+  umbrella_laplacian.cpp
+  robust_laplacian.cpp
+  harmonic.cpp
+  integrate.cpp
+)
+target_link_libraries(ps_param PUBLIC ps_pointcloud ps_io pointshell_suitesparse PRIVATE pointshell_warnings)

@@ -1,0 +1,73 @@
+#include "core/param/operators.h"
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/common/error.h"
+
+namespace ps::param {
+
+GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k) : n_(cloud.size()), k_(k) {
+  require(k >= 3, "gradient: k must be at least 3 (got " + std::to_string(k) + ")");
+  require(cloud.size() > std::size_t(k), "gradient: the cloud has " + std::to_string(cloud.size()) +
+                                             " points, fewer than k + 1 = " + std::to_string(k + 1));
+  const pointcloud::Neighbours& nb = cloud.neighbours(k);
+  index_ = nb.index;
+  frames_ = cloud.frames();
+  coef_.assign(n_ * std::size_t(k), Eigen::Vector2d::Zero());
+  const Points& x = cloud.positions();
+  std::vector<Eigen::Vector2d> d(static_cast<std::size_t>(k));
+  std::vector<double> w(static_cast<std::size_t>(k));
+  for (std::size_t i = 0; i < n_; ++i) {
+    const int* ni = nb.of(i);
+    const double* di = nb.dist_of(i);
+    const pointcloud::Frame& f = frames_[i];
+    // Wendland weight (1 - r)^4 (4r + 1), support a little past the k-th neighbour so it keeps a weight.
+    const double h = 1.1 * di[k - 1] + 1e-300;
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    for (int a = 0; a < k; ++a) {
+      const Vec3 e = x[std::size_t(ni[a])] - x[i];
+      d[a] = Eigen::Vector2d(e.dot(f.t1), e.dot(f.t2));
+      const double r = std::min(1.0, di[a] / h);
+      w[a] = std::pow(1 - r, 4) * (4 * r + 1);
+      A += w[a] * d[a] * d[a].transpose();
+    }
+    // Relative conditioning of the 2×2 moment matrix: tiny when the neighbours lie on a line.
+    const double tr = A.trace(), det = A.determinant();
+    if (!(det > 1e-10 * tr * tr))
+      throw Error("gradient: the neighbourhood of point " + std::to_string(i) +
+                  " is degenerate (its " + std::to_string(k) +
+                  " neighbours lie on a line in the tangent plane); use more neighbours or resample the cloud");
+    const Eigen::Matrix2d Ainv = A.inverse();
+    for (int a = 0; a < k; ++a) coef_[i * std::size_t(k) + a] = w[a] * (Ainv * d[a]);
+  }
+}
+
+Vec3 GradientOperator::at(int i, const Eigen::VectorXd& f, const Cut* cut, double period) const {
+  const int* nb = neighbours_of(i);
+  Eigen::Vector2d g = Eigen::Vector2d::Zero();
+  const double fi = f[i];
+  for (int a = 0; a < k_; ++a) g += (unwrapped(f, i, nb[a], cut, period) - fi) * coef_[std::size_t(i) * k_ + a];
+  const pointcloud::Frame& fr = frames_[std::size_t(i)];
+  return g[0] * fr.t1 + g[1] * fr.t2;
+}
+
+Points GradientOperator::gradient(const Eigen::VectorXd& f, const Cut* cut, double period) const {
+  require(std::size_t(f.size()) == n_, "gradient: the function has " + std::to_string(f.size()) +
+                                           " values for " + std::to_string(n_) + " points");
+  require(!cut || cut->side.size() == n_, "gradient: the cut labels a different number of points");
+  Points g(n_);
+  for (std::size_t i = 0; i < n_; ++i) g[i] = at(int(i), f, cut, period);
+  return g;
+}
+
+Points hodge_star(const Points& normals, const Points& v) {
+  require(normals.size() == v.size(), "hodge_star: normals and vectors differ in count");
+  Points r(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) r[i] = normals[i].cross(v[i]);
+  return r;
+}
+
+}  // namespace ps::param
