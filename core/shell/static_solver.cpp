@@ -1,0 +1,126 @@
+#include "core/shell/static_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/common/progress.h"
+
+namespace ps::shell {
+
+namespace {
+
+std::string fmt_num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+}  // namespace
+
+StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& solver, Eigen::VectorXd& u,
+                          double time, const StaticOptions& o) {
+  require(o.steps >= 1, "solve_static: steps must be at least 1");
+  require(o.tolerance > 0, "solve_static: tolerance must be positive");
+  require(o.max_iterations >= 1, "solve_static: max_iterations must be at least 1");
+  log::ScopedTimer timer("shell: static solve", log::Level::verbose);
+  const double t0 = log::now();
+  StaticResult res;
+  const int n = as.dofs();
+  if (u.size() != n) u = Eigen::VectorXd::Zero(n);
+  AssemblyResult ar;
+  const double solve0 = solver.solve_seconds;
+
+  if (as.kinematics() == Kinematics::linear) {
+    const LoadEvaluation f = loads.evaluate(as, u, time, false);
+    as.assemble_into(u, 2, ar);
+    res.assembly_seconds = ar.seconds;
+    solver.factorize(ar.stiffness, true, "solve_static");
+    res.factor_seconds = solver.factor_seconds();
+    u = solver.solve(f.force);
+    res.iterations = 1;
+    as.assemble_into(u, 1, ar);
+    const double fn = std::max(f.force.norm(), 1e-300);
+    Eigen::VectorXd r = f.force - ar.gradient;
+    if (solver.G().rows() > 0) r -= solver.G().transpose() * solver.multipliers();
+    res.residual = r.norm() / fn;
+    res.solve_seconds = solver.solve_seconds - solve0;
+    res.seconds = log::now() - t0;
+    return res;
+  }
+
+  Progress progress("static load steps", std::size_t(o.steps));
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(solver.G().rows());
+  for (int step = 1; step <= o.steps; ++step) {
+    const double scale = double(step) / o.steps;
+    bool converged = false;
+    double rel = 0;
+    for (int it = 0; it < o.max_iterations; ++it) {
+      LoadEvaluation f = loads.evaluate(as, u, time, true, scale);
+      as.assemble_into(u, 2, ar);
+      res.assembly_seconds += ar.seconds;
+      const double fn = std::max({f.force.norm(), ar.gradient.norm(), 1e-300});
+      Eigen::VectorXd r = f.force - ar.gradient;
+      Eigen::VectorXd req = r;
+      if (lambda.size() > 0) req -= solver.G().transpose() * lambda;
+      rel = req.norm() / fn;
+      if (!std::isfinite(rel))
+        throw Error("solve_static: the residual is not finite at load step " + std::to_string(step) + ", iteration " +
+                    std::to_string(it) + " (the model has diverged)");
+      if (rel <= o.tolerance && it > 0) {
+        converged = true;
+        break;
+      }
+      SparseMatrix T = ar.stiffness;
+      if (f.has_tangent) T -= f.tangent;
+      solver.factorize(T, f.symmetric, "solve_static");
+      res.factor_seconds += solver.factor_seconds();
+      const Eigen::VectorXd du = solver.solve(r);
+      // r = K du + Gᵀ μ: r holds no reactions, so μ is the total reaction at the new state.
+      const Eigen::VectorXd mu = solver.multipliers();
+      ++res.iterations;
+      double alpha = 1;
+      if (o.line_search) {
+        // Backtrack while the residual (with the updated reactions) grows: keeps Newton inside its basin.
+        for (int ls = 0; ls < 8; ++ls) {
+          const Eigen::VectorXd ut = u + alpha * du;
+          bool ok = true;
+          double rt = 0;
+          try {
+            const LoadEvaluation ft = loads.evaluate(as, ut, time, false, scale);
+            AssemblyResult at;
+            as.assemble_into(ut, 1, at);
+            Eigen::VectorXd rr = ft.force - at.gradient;
+            if (lambda.size() > 0) rr -= solver.G().transpose() * ((1 - alpha) * lambda + alpha * mu);
+            rt = rr.norm() / fn;
+            ok = std::isfinite(rt);
+          } catch (const Error&) {
+            ok = false;  // e.g. a degenerate surface at the trial point: shorten the step
+          }
+          if (ok && (rt < rel || rt < o.tolerance || ls == 7)) break;
+          alpha *= 0.5;
+        }
+      }
+      u += alpha * du;
+      if (lambda.size() > 0) lambda = (1 - alpha) * lambda + alpha * mu;
+      if (!u.allFinite())
+        throw Error("solve_static: the displacement is not finite at load step " + std::to_string(step) + ", iteration " +
+                    std::to_string(it));
+      loads.accept(as, u);
+    }
+    if (!converged)
+      throw Error("solve_static: Newton did not converge at load step " + std::to_string(step) + " of " +
+                  std::to_string(o.steps) + " (load factor " + fmt_num(scale) + ") after " +
+                  std::to_string(o.max_iterations) + " iterations, relative residual " + fmt_num(rel) +
+                  "; try more steps");
+    res.residual = rel;
+    progress.update(std::size_t(step));
+  }
+  res.solve_seconds = solver.solve_seconds - solve0;
+  res.seconds = log::now() - t0;
+  timer.set_extra(std::to_string(res.iterations) + " Newton iterations, residual " + fmt_num(res.residual));
+  return res;
+}
+
+}  // namespace ps::shell
