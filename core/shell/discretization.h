@@ -17,6 +17,7 @@
 #include "core/shell/quadrature.h"
 #include "core/shell/quadtree.h"
 #include "core/shell/reference_surface.h"
+#include "core/shell/seam_map.h"
 
 namespace ps::shell {
 
@@ -29,6 +30,10 @@ struct DiscretizationOptions {
   int quadrature_order = 3;      // Gauss points per direction per leaf cell
   int max_level = 12;
   double min_rcond = 1e-10;
+  // Near a free (unglued) patch side, a point sees nodes on one side only: the supports of the nodes
+  // within order + 1 cells of it are widened across the side to reach it by this many cells
+  // (docs/shell.md: measured covering at edges and corners).
+  double boundary_margin = 1.0;
 };
 
 // One simulation node: the centre of its quadtree leaf.
@@ -63,20 +68,24 @@ class ShapeFunctions {
   const MlsOptions& options() const { return options_; }
 
  private:
-  struct Grid {              // per patch: buckets of nodes by support bounding box
+  struct Grid {              // per patch: buckets of nodes by support box (the region beyond the sides too)
     Vec2 lo = Vec2::Zero();
-    double bin = 1;
+    Vec2 bin = Vec2::Ones();
     int nx = 1, ny = 1;
     std::vector<std::vector<int>> bins;
   };
-  void gather(int patch, const Vec2& theta_in_patch, const Eigen::Matrix2d& to_patch, bool mapped,
-              const Vec2& theta_eval, const param::Seam* through, std::vector<SupportNode>& out) const;
+  // Appends the nodes of `patch` whose support holds theta_there (patch coordinates); through a seam
+  // map (P → patch) the candidates are expressed back in P's coordinates and kept only when the path
+  // from theta_eval crosses the glued part of the side.
+  void gather(int patch, const Vec2& theta_there, const SeamMap* through, const Vec2& theta_eval,
+              std::vector<SupportNode>& out) const;
+  void collect(int patch, const Vec2& theta, std::vector<SupportNode>& out) const;
 
   std::vector<Node> nodes_;
   std::vector<Grid> grids_;
   std::vector<Eigen::AlignedBox2d> domains_;
-  std::vector<param::Seam> seams_;
-  double max_half_width_ = 0;
+  std::vector<SeamMap> maps_;
+  Vec2 max_half_width_ = Vec2::Zero();
   MlsOptions options_;
 };
 
@@ -106,6 +115,11 @@ struct Discretization {
   // Reference position and tangents at shape values: x̄ = Σ N X̄, ā_α = Σ N,α X̄.
   Vec3 reference_position(const ShapeValues& s) const { return s.interpolate(reference); }
 };
+
+// One node per leaf of the tree (in leaves() order) at the leaf centre, support half widths η·cell/2,
+// widened near free patch sides (DiscretizationOptions::boundary_margin).
+std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterization& param, Basis basis, double eta,
+                              double boundary_margin);
 
 // Builds everything from the cloud and its parameterization (timed; logs counts and the fit error).
 Discretization discretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,

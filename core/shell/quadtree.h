@@ -8,11 +8,11 @@
 //
 // Refinement during a run (fracture, paper §4.3 and Fig. 9b) splits leaves with split(); the tree keeps
 // itself balanced, and the discretization is rebuilt from it (discretization.h: rediscretize).
-#include <unordered_map>
 #include <vector>
 
 #include "core/common/types.h"
 #include "core/param/parameterization.h"
+#include "core/shell/seam_map.h"
 
 namespace ps::shell {
 
@@ -66,20 +66,27 @@ class Quadtree {
   std::vector<int> edge_neighbours(int leaf) const;
 
  private:
+  friend struct QuadtreeBuilder;
   struct PatchGrid {
     Eigen::AlignedBox2d domain;
     int nx = 1, ny = 1;
     Vec2 root_size = Vec2::Ones();
     std::vector<int> roots;   // nx * ny, row-major in i
   };
+  struct Probe {
+    int patch;
+    Vec2 theta;
+  };
   void split_one(int cell);
-  int leaf_at(int patch, const Vec2& theta) const;   // no clamping; −1 outside
-  std::vector<int> neighbour_leaves_across(int leaf, int side) const;
-  std::vector<Vec2> side_probes(int leaf, int side) const;
+  int leaf_at(int patch, const Vec2& theta) const;   // no clamping; −1 outside the rectangle
+  // Points just beyond a side of a leaf, and the leaves there (following seams out of the patch).
+  std::vector<Probe> side_probes(int leaf, int side, int count) const;
+  std::vector<int> across(int leaf, int side, int count) const;
+  bool too_coarse(int leaf, int neighbour) const;
 
   std::vector<Cell> cells_;
   std::vector<PatchGrid> grids_;
-  std::vector<param::Seam> seams_;
+  std::vector<SeamMap> maps_;
   double spacing_ = 0;
   int max_level_ = 12;
 };

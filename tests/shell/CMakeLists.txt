@@ -1,11 +1,9 @@
-# Shell stage tests. One gtest program per file; shell-disc and shell-mech each add theirs.
+# Shell stage tests: one gtest program per file (pointshell_gtest from tests/CMakeLists.txt).
+# Discretization tests (shell-disc) here; mechanics tests (shell-mech) in mechanics_tests.cmake.
 add_library(ps_shell_test_shapes STATIC analytic_param.cpp)
 target_link_libraries(ps_shell_test_shapes PUBLIC ps_shell ps_pointcloud PRIVATE pointshell_warnings)
 
-foreach(t
-    # discretization (shell-disc)
-    test_mls_basis
-    # mechanics (shell-mech)
-    )
+foreach(t test_mls_basis)
   pointshell_gtest(${t} SOURCES ${t}.cpp LIBS ps_shell ps_shell_test_shapes)
 endforeach()
+include(${CMAKE_CURRENT_SOURCE_DIR}/mechanics_tests.cmake OPTIONAL)

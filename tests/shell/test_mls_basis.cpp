@@ -17,15 +17,15 @@ namespace {
 
 using testing::AnalyticShape;
 
-struct Setup {
+struct Built {
   AnalyticShape shape;
   Quadtree tree;
   std::vector<Node> nodes;
   ShapeFunctions sf;
 };
 
-Setup make(AnalyticShape shape, int target, Basis basis, double eta = 0, Weight weight = Weight::quartic_spline) {
-  Setup s{std::move(shape), {}, {}, {}};
+Built make(AnalyticShape shape, int target, Basis basis, double eta = 0, Weight weight = Weight::quartic_spline) {
+  Built s{std::move(shape), {}, {}, {}};
   QuadtreeOptions q;
   q.target_nodes = target;
   s.tree = Quadtree::build(s.shape.param, q);
@@ -38,12 +38,14 @@ Setup make(AnalyticShape shape, int target, Basis basis, double eta = 0, Weight 
 }
 
 // Random points of a patch, including its corners and side midpoints.
-std::vector<Vec2> sample_points(const Eigen::AlignedBox2d& box, int n, unsigned seed) {
+// (Finite differences use random points only: the weights' third derivative jumps on the lines through
+// the nodes, r = 0, where a central difference of the second derivative is off by O(h).)
+std::vector<Vec2> sample_points(const Eigen::AlignedBox2d& box, int n, unsigned seed, bool structured = true) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Vec2> out;
   const Vec2 lo = box.min(), size = box.sizes();
-  for (int a = 0; a <= 2; ++a)
+  for (int a = 0; a <= 2 && structured; ++a)
     for (int b = 0; b <= 2; ++b) out.push_back(lo + Vec2(a * 0.5 * size.x(), b * 0.5 * size.y()));
   for (int k = 0; k < n; ++k) out.push_back(lo + Vec2(u(rng) * size.x(), u(rng) * size.y()));
   return out;
@@ -106,9 +108,11 @@ TEST_P(Reproduction, PolynomialsAndDerivativesExactly) {
   const Basis basis = GetParam();
   const int order = basis_order(basis);
   for (int which = 0; which < 2; ++which) {
-    Setup s = which == 0 ? make(testing::exp_sector(1.2, 1.0, 3000), 300, basis)
+    Built s = which == 0 ? make(testing::exp_sector(1.2, 1.0, 3000), 300, basis)
                          : make(testing::plate(1.0, 0.6, 2000), 150, basis);
-    if (which == 0) ASSERT_GE(s.tree.max_depth(), 2) << "the sector should give a graded tree";
+    if (which == 0) {
+      ASSERT_GE(s.tree.max_depth(), 2) << "the sector should give a graded tree";
+    }
     const Eigen::AlignedBox2d box = s.shape.param.patches[0].domain;
     for (const Vec2& t : sample_points(box, 150, 7)) {
       const ShapeValues v = s.sf.evaluate(0, t);
@@ -146,7 +150,7 @@ TEST_P(Reproduction, PolynomialsAndDerivativesExactly) {
 // One degree above the basis is NOT reproduced (the test above could not pass by accident).
 TEST_P(Reproduction, OneDegreeHigherIsNot) {
   const Basis basis = GetParam();
-  Setup s = make(testing::plate(1.0, 1.0, 2000), 150, basis);
+  Built s = make(testing::plate(1.0, 1.0, 2000), 150, basis);
   const Mono p{basis_order(basis) + 1, 0};
   double worst = 0;
   for (const Vec2& t : sample_points(s.shape.param.patches[0].domain, 50, 3)) {
@@ -162,7 +166,7 @@ TEST_P(Reproduction, OneDegreeHigherIsNot) {
 TEST_P(Reproduction, DerivativesMatchFiniteDifferences) {
   const Basis basis = GetParam();
   for (Weight w : {Weight::quartic_spline, Weight::cubic_spline}) {
-    Setup s = make(testing::exp_sector(1.0, 1.0, 2000), 200, basis, 0, w);
+    Built s = make(testing::exp_sector(1.0, 1.0, 2000), 200, basis, 0, w);
     const double h = 1e-5;
     auto by_node = [](const ShapeValues& v, const Eigen::VectorXd& x) {
       std::map<int, double> m;
@@ -174,7 +178,7 @@ TEST_P(Reproduction, DerivativesMatchFiniteDifferences) {
       return it == m.end() ? 0.0 : it->second;
     };
     double scale1 = 0, scale2 = 0, err1 = 0, err2 = 0;
-    for (const Vec2& t0 : sample_points(Eigen::AlignedBox2d(Vec2(0.05, 0.05), Vec2(0.95, 0.95)), 30, 11)) {
+    for (const Vec2& t0 : sample_points(Eigen::AlignedBox2d(Vec2(0.05, 0.05), Vec2(0.95, 0.95)), 40, 11, false)) {
       const ShapeValues v = s.sf.evaluate(0, t0);
       for (int dir = 0; dir < 2; ++dir) {
         const Vec2 e = dir == 0 ? Vec2(h, 0) : Vec2(0, h);

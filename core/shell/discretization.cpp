@@ -1,0 +1,308 @@
+#include "core/shell/discretization.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/common/progress.h"
+
+namespace ps::shell {
+
+namespace {
+
+std::string describe(int patch, const Vec2& theta) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "patch %d, θ = (%.9g, %.9g)", patch, theta.x(), theta.y());
+  return buf;
+}
+
+}  // namespace
+
+// === Nodes
+
+std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterization& param, Basis basis, double eta,
+                              double boundary_margin) {
+  require(eta > 0 && std::isfinite(eta), "shell: eta must be positive (got " + std::to_string(eta) + ")");
+  require(boundary_margin >= 0, "shell: boundary_margin must be ≥ 0");
+  const std::vector<SeamMap> maps = seam_maps(param);
+  const int order = basis_order(basis);
+  std::vector<Node> nodes;
+  for (int c : tree.leaves()) {
+    const Cell& cell = tree.cell(c);
+    Node n;
+    n.patch = cell.patch;
+    n.cell = c;
+    n.theta = cell.center();
+    n.cell_size = cell.size.maxCoeff();
+    n.half_width = 0.5 * eta * cell.size;
+    // A point on a free side sees nodes on one side only, at distances (k + ½)·cell: the nodes
+    // k = 0..order must reach it with a weight clearly above zero, so their supports are widened
+    // across that side to (distance + margin).
+    const Eigen::AlignedBox2d& domain = param.patches[std::size_t(cell.patch)].domain;
+    for (int side = 0; side < 4; ++side) {
+      const int ac = across_axis(side), al = along_axis(side);
+      const double d = -beyond_side(domain, side, n.theta);
+      if (d >= (order + 1) * cell.size[ac]) continue;
+      bool glued = false;
+      for (const SeamMap& m : maps)
+        if (m.from_patch == cell.patch && m.side == side && n.theta[al] >= m.lo && n.theta[al] <= m.hi) glued = true;
+      if (glued) continue;
+      n.half_width[ac] = std::max(n.half_width[ac], d + boundary_margin * cell.size[ac]);
+    }
+    nodes.push_back(n);
+  }
+  return nodes;
+}
+
+// === Shape functions
+
+ShapeFunctions::ShapeFunctions(const std::vector<Node>& nodes, const param::Parameterization& param,
+                               const MlsOptions& options)
+    : nodes_(nodes), maps_(seam_maps(param)), options_(options) {
+  const int np = int(param.patches.size());
+  domains_.resize(std::size_t(np));
+  grids_.resize(std::size_t(np));
+  for (int k = 0; k < np; ++k) domains_[std::size_t(k)] = param.patches[std::size_t(k)].domain;
+  // Bucket size: the median support per patch, so a query scans a handful of bins' worth of nodes.
+  std::vector<std::vector<Vec2>> widths(static_cast<std::size_t>(np));
+  for (const Node& n : nodes_) {
+    require(n.patch >= 0 && n.patch < np, "shell: node in patch " + std::to_string(n.patch) + " which does not exist");
+    require(n.half_width.x() > 0 && n.half_width.y() > 0, "shell: node with an empty support");
+    max_half_width_ = max_half_width_.cwiseMax(n.half_width);
+    widths[std::size_t(n.patch)].push_back(n.half_width);
+  }
+  for (int k = 0; k < np; ++k) {
+    Grid& g = grids_[std::size_t(k)];
+    std::vector<Vec2>& w = widths[std::size_t(k)];
+    Vec2 bin = domains_[std::size_t(k)].sizes();
+    if (!w.empty()) {
+      std::vector<double> wx, wy;
+      for (const Vec2& v : w) {
+        wx.push_back(v.x());
+        wy.push_back(v.y());
+      }
+      std::nth_element(wx.begin(), wx.begin() + long(wx.size() / 2), wx.end());
+      std::nth_element(wy.begin(), wy.begin() + long(wy.size() / 2), wy.end());
+      bin = Vec2(wx[wx.size() / 2], wy[wy.size() / 2]);
+    }
+    Vec2 lo = domains_[std::size_t(k)].min() - max_half_width_;
+    Vec2 extent = domains_[std::size_t(k)].sizes() + 2 * max_half_width_;
+    g.nx = std::clamp(int(std::ceil(extent.x() / bin.x())), 1, 4096);
+    g.ny = std::clamp(int(std::ceil(extent.y() / bin.y())), 1, 4096);
+    g.lo = lo;
+    g.bin = extent.cwiseQuotient(Vec2(g.nx, g.ny));
+    g.bins.assign(std::size_t(g.nx) * std::size_t(g.ny), {});
+  }
+  for (int I = 0; I < int(nodes_.size()); ++I) {
+    const Node& n = nodes_[std::size_t(I)];
+    Grid& g = grids_[std::size_t(n.patch)];
+    const Vec2 a = (n.theta - n.half_width - g.lo).cwiseQuotient(g.bin);
+    const Vec2 b = (n.theta + n.half_width - g.lo).cwiseQuotient(g.bin);
+    const int i0 = std::clamp(int(std::floor(a.x())), 0, g.nx - 1), i1 = std::clamp(int(std::floor(b.x())), 0, g.nx - 1);
+    const int j0 = std::clamp(int(std::floor(a.y())), 0, g.ny - 1), j1 = std::clamp(int(std::floor(b.y())), 0, g.ny - 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) g.bins[std::size_t(j) * std::size_t(g.nx) + std::size_t(i)].push_back(I);
+  }
+}
+
+void ShapeFunctions::gather(int patch, const Vec2& theta_there, const SeamMap* through, const Vec2& theta_eval,
+                            std::vector<SupportNode>& out) const {
+  const Grid& g = grids_[std::size_t(patch)];
+  const Vec2 r = (theta_there - g.lo).cwiseQuotient(g.bin);
+  const int i = int(std::floor(r.x())), j = int(std::floor(r.y()));
+  if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) return;
+  for (int I : g.bins[std::size_t(j) * std::size_t(g.nx) + std::size_t(i)]) {
+    const Node& n = nodes_[std::size_t(I)];
+    const Vec2 d = (theta_there - n.theta).cwiseAbs();
+    if (d.x() >= n.half_width.x() || d.y() >= n.half_width.y()) continue;
+    SupportNode s;
+    s.node = I;
+    s.half_width = n.half_width;
+    if (!through) {
+      s.theta = n.theta;
+    } else {
+      // The node's image in the evaluation patch lies beyond the seam side, reached across its glued part.
+      s.theta = through->inverse(n.theta);
+      const Eigen::AlignedBox2d& from = domains_[std::size_t(through->from_patch)];
+      if (beyond_side(from, through->side, s.theta) <= 0) continue;
+      if (!crosses_glued_part(*through, from, theta_eval, s.theta)) continue;
+      s.to_node = through->rotation;
+      s.mapped = !through->rotation.isIdentity(0);
+    }
+    out.push_back(s);
+  }
+}
+
+void ShapeFunctions::collect(int patch, const Vec2& theta, std::vector<SupportNode>& out) const {
+  out.clear();
+  gather(patch, theta, nullptr, theta, out);
+  const Eigen::AlignedBox2d& domain = domains_[std::size_t(patch)];
+  for (const SeamMap& m : maps_) {
+    if (m.from_patch != patch) continue;
+    // Only nodes within a support of the side can reach across it.
+    if (-beyond_side(domain, m.side, theta) >= max_half_width_[across_axis(m.side)]) continue;
+    gather(m.to_patch, m.apply(theta), &m, theta, out);
+  }
+}
+
+std::vector<SupportNode> ShapeFunctions::covering(int patch, const Vec2& theta) const {
+  require(patch >= 0 && patch < int(grids_.size()), "shell: patch " + std::to_string(patch) + " does not exist");
+  std::vector<SupportNode> out;
+  collect(patch, theta, out);
+  return out;
+}
+
+ShapeValues ShapeFunctions::evaluate(int patch, const Vec2& theta, int derivatives) const {
+  require(patch >= 0 && patch < int(grids_.size()), "shell: patch " + std::to_string(patch) + " does not exist");
+  require(theta.allFinite(), "shell: shape functions at a non-finite θ");
+  thread_local std::vector<SupportNode> candidates;
+  collect(patch, theta, candidates);
+  ShapeValues out;
+  const MlsStatus st = mls_shape(options_, theta, candidates, out, derivatives);
+  if (!st.ok) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, ": %d nodes cover it, the %s basis needs %d well-spread ones (rcond %.3g); "
+                  "raise eta or the node count", st.active, to_string(options_.basis).c_str(),
+                  basis_size(options_.basis), st.rcond);
+    throw Error("shell: moment matrix singular at " + describe(patch, theta) + buf);
+  }
+  // A node seen twice (through a periodic seam and directly, when its support exceeds half the period)
+  // contributes once with the sum of both images.
+  const int n = out.size();
+  bool duplicate = false;
+  for (int a = 0; a < n && !duplicate; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (out.nodes[std::size_t(a)] == out.nodes[std::size_t(b)]) {
+        duplicate = true;
+        break;
+      }
+  if (duplicate) {
+    ShapeValues merged;
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) order[std::size_t(k)] = k;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return out.nodes[std::size_t(a)] < out.nodes[std::size_t(b)]; });
+    std::vector<int> slot(static_cast<std::size_t>(n));
+    for (int k : order) {
+      if (merged.nodes.empty() || merged.nodes.back() != out.nodes[std::size_t(k)]) merged.nodes.push_back(out.nodes[std::size_t(k)]);
+      slot[std::size_t(k)] = int(merged.nodes.size()) - 1;
+    }
+    const int m = int(merged.nodes.size());
+    auto fold = [&](const Eigen::VectorXd& v, Eigen::VectorXd& to) {
+      if (v.size() == 0) return;
+      to = Eigen::VectorXd::Zero(m);
+      for (int k = 0; k < n; ++k) to[slot[std::size_t(k)]] += v[k];
+    };
+    fold(out.N, merged.N);
+    fold(out.N1, merged.N1);
+    fold(out.N2, merged.N2);
+    fold(out.N11, merged.N11);
+    fold(out.N12, merged.N12);
+    fold(out.N22, merged.N22);
+    return merged;
+  }
+  return out;
+}
+
+// === Discretization
+
+std::vector<ShapeValues> Discretization::at_points(const std::vector<int>& cloud_indices) const {
+  std::vector<ShapeValues> out;
+  out.reserve(cloud_indices.size());
+  for (int p : cloud_indices) {
+    require(p >= 0 && p < int(cloud_points.size()), "shell: cloud point " + std::to_string(p) + " out of range (" +
+                                                         std::to_string(cloud_points.size()) + " points)");
+    out.push_back(cloud_points[std::size_t(p)]);
+  }
+  return out;
+}
+
+std::vector<int> Discretization::nodes_at_points(const std::vector<int>& cloud_indices) const {
+  std::vector<int> out;
+  for (int p : cloud_indices) {
+    require(p >= 0 && p < int(cloud_points.size()), "shell: cloud point " + std::to_string(p) + " out of range (" +
+                                                         std::to_string(cloud_points.size()) + " points)");
+    const std::vector<int>& n = cloud_points[std::size_t(p)].nodes;
+    out.insert(out.end(), n.begin(), n.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,
+                            const DiscretizationOptions& options, Quadtree tree) {
+  log::ScopedTimer timer("shell: discretization", log::Level::normal);
+  const double t0 = log::now();
+  require(cloud.size() == param.theta.size(), "shell: the parameterization has " + std::to_string(param.theta.size()) +
+                                                  " points but the cloud has " + std::to_string(cloud.size()));
+  require(options.quadrature_order >= 1 && options.quadrature_order <= 16,
+          "shell: quadrature_order must be in 1..16 (got " + std::to_string(options.quadrature_order) + ")");
+  require(options.min_rcond > 0 && options.min_rcond < 1, "shell: min_rcond must be in (0, 1)");
+  Discretization d;
+  d.options = options;
+  d.eta = options.eta > 0 ? options.eta : default_eta(options.basis);
+  d.tree = std::move(tree);
+  d.nodes = place_nodes(d.tree, param, options.basis, d.eta, options.boundary_margin);
+  MlsOptions mls;
+  mls.basis = options.basis;
+  mls.weight = options.weight;
+  mls.min_rcond = options.min_rcond;
+  d.shape_functions = ShapeFunctions(d.nodes, param, mls);
+
+  // Quadrature points on the leaf cells, with their shape values (what assembly uses every step).
+  const std::vector<CellPoint> points = leaf_quadrature(d.tree, options.quadrature_order);
+  d.quadrature.resize(points.size());
+  {
+    Progress progress("shell: shape functions", points.size() + cloud.size());
+    for (std::size_t q = 0; q < points.size(); ++q) {
+      QuadraturePoint& qp = d.quadrature[q];
+      qp.cell = points[q].cell;
+      qp.patch = d.tree.cell(qp.cell).patch;
+      qp.theta = points[q].theta;
+      qp.weight = points[q].weight;
+      try {
+        qp.shape = d.shape_functions.evaluate(qp.patch, qp.theta, 2);
+      } catch (const Error& e) {
+        throw Error(std::string(e.what()) + " (quadrature point of cell " + std::to_string(qp.cell) + ")");
+      }
+      if ((q & 1023) == 0) progress.update(q);
+    }
+    d.cloud_points.resize(cloud.size());
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      try {
+        d.cloud_points[p] = d.shape_functions.evaluate(param.patch[p], param.theta[p], 2);
+      } catch (const Error& e) {
+        throw Error(std::string(e.what()) + " (cloud point " + std::to_string(p) + ")");
+      }
+      if ((p & 1023) == 0) progress.update(points.size() + p);
+    }
+    progress.finish();
+  }
+  const ReferenceFit fit = fit_reference_surface(cloud.positions(), d.cloud_points, d.node_count());
+  d.reference = fit.nodal;
+  d.fit = fit.report;
+  d.seconds = log::now() - t0;
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "%d nodes, %zu cells, %zu quadrature points, %s basis, eta %.3g; fit rms %.3g (%.2g of size)",
+                d.node_count(), std::size_t(d.tree.leaf_count()), d.quadrature.size(), to_string(options.basis).c_str(),
+                d.eta, d.fit.rms, d.fit.relative_rms);
+  timer.set_extra(buf);
+  return d;
+}
+
+Discretization discretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,
+                          const DiscretizationOptions& options) {
+  require(cloud.size() == param.theta.size(), "shell: the parameterization has " + std::to_string(param.theta.size()) +
+                                                  " points but the cloud has " + std::to_string(cloud.size()));
+  QuadtreeOptions q;
+  q.spacing = options.spacing;
+  q.target_nodes = options.target_nodes;
+  q.max_level = options.max_level;
+  q.balance = true;
+  return rediscretize(cloud, param, options, Quadtree::build(param, q));
+}
+
+}  // namespace ps::shell
