@@ -11,9 +11,19 @@ namespace ps::pointcloud {
 
 namespace {
 
-// Largest angular gap between the tangent-projected neighbours of point i, and the direction (in 3-D,
-// tangent) of the gap's bisector: it points out of the surface at a boundary point.
-double largest_gap(const Points& pts, const Frame& f, std::size_t i, const int* nb, int k, Vec3* outward) {
+constexpr int kLinkNeighbours = 8;
+// How far beyond the neighbourhood a gap must stay empty, in neighbourhood radii. Measured on
+// libcgal-demo's models (docs/pointcloud.md): 1.6 keeps every real hole of mech-holes-shark and holes
+// and finds no false boundary on the scanned bunny (whose filled bottom is sampled 5x sparser).
+constexpr double kFartherReach = 1.6;
+
+struct Gaps {
+  double largest = 0, second = 0;   // the two largest angular gaps between consecutive neighbours
+  double mid_largest = 0, mid_second = 0;
+};
+
+// Angular gaps between the tangent-projected neighbours of point i.
+Gaps angular_gaps(const Points& pts, const Frame& f, std::size_t i, const int* nb, int k) {
   std::vector<double> ang;
   ang.reserve(std::size_t(k));
   for (int j = 0; j < k; ++j) {
@@ -21,21 +31,31 @@ double largest_gap(const Points& pts, const Frame& f, std::size_t i, const int* 
     double x = d.dot(f.t1), y = d.dot(f.t2);
     if (x * x + y * y > 0) ang.push_back(std::atan2(y, x));
   }
+  Gaps g;
   if (ang.size() < 2) {
-    *outward = f.t1;
-    return 2 * M_PI;
+    g.largest = 2 * M_PI;
+    return g;
   }
   std::sort(ang.begin(), ang.end());
-  double best = ang.front() + 2 * M_PI - ang.back(), mid = ang.back() + best / 2;
-  for (std::size_t j = 1; j < ang.size(); ++j) {
-    double g = ang[j] - ang[j - 1];
-    if (g > best) {
-      best = g;
-      mid = ang[j - 1] + g / 2;
+  auto consider = [&](double gap, double mid) {
+    if (gap > g.largest) {
+      g.second = g.largest, g.mid_second = g.mid_largest;
+      g.largest = gap, g.mid_largest = mid;
+    } else if (gap > g.second) {
+      g.second = gap, g.mid_second = mid;
     }
-  }
-  *outward = std::cos(mid) * f.t1 + std::sin(mid) * f.t2;
-  return best;
+  };
+  double wrap = ang.front() + 2 * M_PI - ang.back();
+  consider(wrap, ang.back() + wrap / 2);
+  for (std::size_t j = 1; j < ang.size(); ++j) consider(ang[j] - ang[j - 1], ang[j - 1] + (ang[j] - ang[j - 1]) / 2);
+  return g;
+}
+
+// Anisotropic sampling (long thin triangles of a CAD mesh, scan lines) leaves two large gaps on
+// opposite sides of an interior point; a boundary point has one.
+bool two_sided(const Gaps& g) {
+  double d = std::remainder(g.mid_largest - g.mid_second, 2 * M_PI);
+  return g.second > 0.6 * g.largest && std::abs(d) > 2 * M_PI / 3;
 }
 
 // Orders a component of boundary points along the boundary: a walk that steps to the nearest unvisited
@@ -78,22 +98,77 @@ std::vector<int> order_loop(const std::vector<int>& comp, const Points& pts, con
   return order;
 }
 
+// Non-uniform sampling (a scan's sparsely filled holes, the long thin triangles of a CAD mesh) leaves
+// gaps inside a neighbourhood that points a little farther away close: look for a point in the gap's
+// direction a little beyond the neighbourhood. Across a real hole such a point is a boundary candidate
+// itself whose gap faces back; in a sparsely sampled region it is an interior point.
+bool gap_closed_farther(const Points& pts, const std::vector<Vec3>& outward, const std::vector<char>& candidate,
+                        const Vec3& n, std::size_t i, double gap, double reach, const KdTree& tree) {
+  const double cone_cos = std::cos(std::min(M_PI / 6, 0.3 * gap));
+  for (int j : tree.radius(pts[i], kFartherReach * reach)) {
+    Vec3 d = pts[std::size_t(j)] - pts[i];
+    double len = d.norm();
+    if (len <= reach || std::abs(d.dot(n)) > 0.5 * len) continue;  // inside the neighbourhood, or across a thin wall
+    Vec3 t = (d - d.dot(n) * n).normalized();
+    if (t.dot(outward[i]) < cone_cos) continue;
+    bool faces_back = candidate[std::size_t(j)] && outward[std::size_t(j)].dot(-t) > 0.5;
+    if (!faces_back) return true;
+  }
+  return false;
+}
+
+// Whether j lies along the boundary direction at i or at j (within 60°), not across it.
+bool along(const Points& pts, const std::vector<Vec3>& ahead, std::size_t i, std::size_t j) {
+  Vec3 d = (pts[j] - pts[i]).normalized();
+  return std::abs(d.dot(ahead[i])) > 0.5 || std::abs(d.dot(ahead[j])) > 0.5;
+}
+
+// A boundary is a closed curve: walking it returns next to the start, and it is longer than a few
+// neighbourhoods. Clusters of irregular sampling fail one or the other.
+bool is_closed(const std::vector<int>& loop, const Points& pts, const Neighbours& nb) {
+  if (loop.size() < 3) return false;
+  double length = 0, step = 0;
+  for (std::size_t i = 0; i + 1 < loop.size(); ++i) {
+    double d = (pts[std::size_t(loop[i + 1])] - pts[std::size_t(loop[i])]).norm();
+    length += d;
+    step = std::max(step, d);
+  }
+  double closing = (pts[std::size_t(loop.back())] - pts[std::size_t(loop.front())]).norm();
+  double reach = nb.dist_of(std::size_t(loop.front()))[nb.k - 1];  // neighbourhood radius at the start
+  return closing <= 2 * std::max(reach, step) && length > 3 * reach;
+}
+
 }  // namespace
 
 BoundaryLoops detect_boundaries(const Points& pts, const Points& normals, const Neighbours& nb,
-                                const BoundaryOptions& options) {
+                                const KdTree* tree, const BoundaryOptions& options) {
+  require(tree != nullptr, "boundary detection needs the cloud's kd-tree");
   require(normals.size() == pts.size(), "boundary detection needs a normal per point");
   const std::size_t n = pts.size();
   BoundaryLoops out;
   out.is_boundary.assign(n, 0);
-  std::vector<Vec3> ahead(n, Vec3::Zero());
+  // Hysteresis: a point with a gap above the threshold seeds a boundary; points with a gap above
+  // 2/3 of it continue one (so a real boundary does not break into pieces where its sampling is
+  // uneven, while isolated irregular neighbourhoods do not start false ones).
+  std::vector<char> strong(n, 0), candidate(n, 0);
+  std::vector<Vec3> ahead(n, Vec3::Zero()), outward(n, Vec3::Zero());
+  std::vector<double> gap(n, 0.0);
+  const double weak = options.angle_gap * 2.0 / 3.0;
   for (std::size_t i = 0; i < n; ++i) {
     Frame f = frame_from_normal(normals[i]);
-    Vec3 outward;
-    if (largest_gap(pts, f, i, nb.of(i), nb.k, &outward) > options.angle_gap) {
-      out.is_boundary[i] = 1;
-      ahead[i] = normals[i].cross(outward);
-    }
+    Gaps g = angular_gaps(pts, f, i, nb.of(i), nb.k);
+    if (g.largest <= weak || two_sided(g)) continue;
+    candidate[i] = 1;
+    gap[i] = g.largest;
+    outward[i] = std::cos(g.mid_largest) * f.t1 + std::sin(g.mid_largest) * f.t2;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!candidate[i] ||
+        gap_closed_farther(pts, outward, candidate, normals[i], i, gap[i], nb.dist_of(i)[nb.k - 1], *tree))
+      continue;
+    out.is_boundary[i] = 1;
+    strong[i] = gap[i] > options.angle_gap;
+    ahead[i] = normals[i].cross(outward[i]);
   }
 
   // Components of boundary points in the (symmetrized) neighbour graph.
@@ -101,9 +176,12 @@ BoundaryLoops detect_boundaries(const Points& pts, const Points& normals, const 
   std::vector<std::vector<int>> adj(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.is_boundary[i]) continue;
+    // Link through the nearest few neighbours only: with the wide neighbourhood of the gap test,
+    // two holes a few spacings apart would merge into one loop.
+    // and only along the boundary (two loops side by side are linked across it).
     const int* q = nb.of(i);
-    for (int j = 0; j < nb.k; ++j)
-      if (out.is_boundary[std::size_t(q[j])]) {
+    for (int j = 0; j < std::min(nb.k, kLinkNeighbours); ++j)
+      if (out.is_boundary[std::size_t(q[j])] && along(pts, ahead, i, std::size_t(q[j]))) {
         adj[i].push_back(q[j]);
         adj[std::size_t(q[j])].push_back(int(i));
       }
@@ -124,12 +202,20 @@ BoundaryLoops detect_boundaries(const Points& pts, const Points& normals, const 
     }
   }
   for (std::size_t c = 0; c < comps.size(); ++c) {
-    if (int(comps[c].size()) < options.min_loop_points) {
+    bool seeded = false;
+    for (int p : comps[c]) seeded = seeded || strong[std::size_t(p)];
+    bool keep = seeded && int(comps[c].size()) >= options.min_loop_points;
+    std::vector<int> loop;
+    if (keep) {
+      std::sort(comps[c].begin(), comps[c].end());
+      loop = order_loop(comps[c], pts, ahead, nb, comp_of, int(c));
+      keep = is_closed(loop, pts, nb);
+    }
+    if (!keep) {
       for (int p : comps[c]) out.is_boundary[std::size_t(p)] = 0;
       continue;
     }
-    std::sort(comps[c].begin(), comps[c].end());
-    out.loops.push_back(order_loop(comps[c], pts, ahead, nb, comp_of, int(c)));
+    out.loops.push_back(std::move(loop));
   }
   std::stable_sort(out.loops.begin(), out.loops.end(),
                    [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });

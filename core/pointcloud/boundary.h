@@ -10,8 +10,8 @@
 namespace ps::pointcloud {
 
 struct BoundaryOptions {
-  int k = 16;                     // neighbours examined around each point
-  double angle_gap = 1.5707963267948966;  // π/2: robust on noisy scans; closer to π for clean dense sampling
+  int k = 24;                     // neighbours examined around each point
+  double angle_gap = 2.6179938779914944;  // 150°: seeds a boundary; points above 2/3 of it continue one
   int min_loop_points = 6;        // smaller clusters of boundary points are sampling noise, not holes
 };
 
@@ -21,6 +21,6 @@ struct BoundaryLoops {
 };
 
 BoundaryLoops detect_boundaries(const Points& points, const Points& normals, const Neighbours& nb,
-                                const BoundaryOptions& options);
+                                const KdTree* tree, const BoundaryOptions& options);
 
 }  // namespace ps::pointcloud

@@ -97,7 +97,7 @@ const BoundaryLoops& Cloud::boundaries() const {
       .add("min", boundary_options_.min_loop_points)
       .add("normals", normals_given() && !normals_estimated_explicitly_ ? 0 : normals_.version());
   return boundaries_.get(key, [&] {
-    return detect_boundaries(positions_, n, neighbours(boundary_options_.k), boundary_options_);
+    return detect_boundaries(positions_, n, neighbours(boundary_options_.k), &tree(), boundary_options_);
   });
 }
 

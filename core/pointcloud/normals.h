@@ -10,7 +10,7 @@ namespace ps::pointcloud {
 
 struct NormalOptions {
   int k = 16;                  // neighbours used for fitting and for the orientation graph
-  std::string method = "pca";  // "pca" | "jet"
+  std::string method = "jet";  // "jet" (quadric fit: exact to second order) | "pca" (plane fit, faster)
 };
 
 // Unit normals, consistently oriented. Throws ps::Error if the cloud is too small for k or the

@@ -187,8 +187,8 @@ Cloud cylindrical_panel(double radius, double length, double angle_deg, const Sa
 Cloud double_torus(double R, double r, const Sampling& s) {
   check_sampling(s, "double_torus");
   require(r > 0 && R > 2 * r, "double_torus: need R > 2r > 0");
-  const double c = R - r / 4;  // centres at ±c: the tubes overlap by r/2 at x = 0
-  const double k = 0.2 * r;    // smoothing length of the union
+  const double c = R + r / 2;  // centres at ±c: the tubes overlap by r at x = 0, a neck joins them
+  const double k = 0.3 * r;    // smoothing length of the union: a smooth neck where the tubes meet
   // Smooth union of the two tori's signed distances (a log-sum-exp minimum). Its gradient has norm ≈ 1
   // away from the fused middle, so Newton steps project nearby points onto it.
   auto sdf = [=](const Vec3& p) {
@@ -221,7 +221,8 @@ Cloud double_torus(double R, double r, const Sampling& s) {
   };
   // Points uniform in a thin band around the surface, projected onto it: area-uniform to first order.
   const double band = 0.05 * r;
-  const Vec3 lo(-c - R - r, -R - r, -r), hi(c + R + r, R + r, r);
+  // The union bulges a little beyond the tori where they meet: leave a margin around them.
+  const Vec3 lo(-c - R - 1.5 * r, -R - 1.5 * r, -1.5 * r), hi(c + R + 1.5 * r, R + 1.5 * r, 1.5 * r);
   Rng est(s.seed ^ 0x9e3779b97f4a7c15ull);
   std::size_t inside = 0, total = 400000;
   for (std::size_t i = 0; i < total; ++i) {

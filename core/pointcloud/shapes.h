@@ -27,7 +27,7 @@ Cloud hemisphere(double radius, double hole_deg, const Sampling& s);
 // Scordelis–Lo roof is radius 25, length 50, angle 80).
 Cloud cylindrical_panel(double radius, double length, double angle_deg, const Sampling& s);
 // Closed genus-2 surface: the smooth union of two tori (major R, minor r) side by side along x, their
-// centres 2(R - r/4) apart so the tubes fuse in the middle.
+// centres 2R + r apart so the tubes fuse in a neck at x = 0.
 Cloud double_torus(double R, double r, const Sampling& s);
 
 }  // namespace ps::pointcloud::shapes
