@@ -9,6 +9,7 @@ namespace ps::io {
 // OFF vertices and XYZ/PTS lines (hand-read: see read_text.cpp for why).
 PointData read_off(const std::string& path);
 PointData read_xyz(const std::string& path);
+void write_text_points(const std::string& path, const std::string& format, const PointData& data);
 // PLY (ascii/binary) through CGAL's point-set IO; writers for PLY, OFF and XYZ.
 PointData read_with_cgal(const std::string& path, const std::string& format);
 void write_with_cgal(const std::string& path, const std::string& format, const PointData& data);

@@ -59,9 +59,8 @@ void write_with_cgal(const std::string& path, const std::string& format, const P
     std::ofstream out(temp, std::ios::binary);
     require(bool(out), path + ": cannot be opened for writing");
     out.precision(17);
-    bool ok = format == "ply"   ? CGAL::IO::write_PLY(out, set, CGAL::parameters::use_binary_mode(true))
-              : format == "off" ? CGAL::IO::write_OFF(out, set, CGAL::parameters::stream_precision(17))
-                                : CGAL::IO::write_XYZ(out, set, CGAL::parameters::stream_precision(17));
+    require(format == "ply", "write_with_cgal writes PLY only");
+    bool ok = CGAL::IO::write_PLY(out, set, CGAL::parameters::use_binary_mode(true));
     out.close();
     require(ok && bool(out), path + ": writing failed");
   });

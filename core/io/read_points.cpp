@@ -109,8 +109,9 @@ ReadResult read_points(const std::string& path) {
 void write_points(const std::string& path, const PointData& data) {
   std::string ext = file_extension(path);
   if (ext == "vtp") return write_vtp(path, data);
-  if (ext == "ply" || ext == "xyz" || ext == "off") return write_with_cgal(path, ext, data);
-  throw Error(path + ": cannot save points as '" + ext + "', expected one of: .ply, .xyz, .off, .vtp");
+  if (ext == "ply") return write_with_cgal(path, ext, data);
+  if (ext == "xyz" || ext == "pts" || ext == "off") return write_text_points(path, ext == "off" ? "off" : "xyz", data);
+  throw Error(path + ": cannot save points as '" + ext + "', expected one of: .ply, .xyz, .pts, .off, .vtp");
 }
 
 }  // namespace ps::io

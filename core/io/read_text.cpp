@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/io/formats.h"
 
@@ -110,6 +111,24 @@ PointData read_xyz(const std::string& path) {
     if (got == 6) d.normals.emplace_back(v[3], v[4], v[5]);
   }
   return d;
+}
+
+}  // namespace ps::io
+
+namespace ps::io {
+
+void write_text_points(const std::string& path, const std::string& format, const PointData& data) {
+  std::ostringstream out;
+  out.precision(17);
+  const bool normals = !data.normals.empty();
+  if (format == "off") out << (normals ? "NOFF\n" : "OFF\n") << data.positions.size() << " 0 0\n";
+  for (std::size_t i = 0; i < data.positions.size(); ++i) {
+    const Vec3& p = data.positions[i];
+    out << p.x() << ' ' << p.y() << ' ' << p.z();
+    if (normals) out << ' ' << data.normals[i].x() << ' ' << data.normals[i].y() << ' ' << data.normals[i].z();
+    out << '\n';
+  }
+  write_text_atomically(path, out.str());
 }
 
 }  // namespace ps::io
