@@ -43,3 +43,7 @@ pointshell_cli_test(bad_vector EXIT 1 STDERR "ps.Cloud:select_sphere: center mus
 pointshell_cli_test(bad_radius EXIT 1 STDERR "ps.Cloud:cut_hole: cut_hole radius must be positive" ARGS ${S}/bad_input.lua bad_radius)
 pointshell_cli_test(bad_callback EXIT 1 STDERR "bad_input.lua:[0-9]+: inside the predicate" ARGS ${S}/bad_input.lua callback_error)
 pointshell_cli_test(save_keeps_old_file EXIT 1 STDERR "cannot save points as 'stl'" STDOUT "old file intact" ARGS ${S}/bad_input.lua save_intact)
+
+# Every bound Lua function has its entry in docs/API.md.
+pointshell_cli_test(api_documented EXIT 0 STDOUT "bound functions are documented" ARGS ${S}/api_documented.lua)
+set_property(TEST cli.api_documented APPEND PROPERTY ENVIRONMENT "POINTSHELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
