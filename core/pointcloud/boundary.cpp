@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/common/error.h"
+#include "core/common/progress.h"
 #include "core/pointcloud/cloud.h"
 
 namespace ps::pointcloud {
@@ -154,7 +155,9 @@ BoundaryLoops detect_boundaries(const Points& pts, const Points& normals, const 
   std::vector<Vec3> ahead(n, Vec3::Zero()), outward(n, Vec3::Zero());
   std::vector<double> gap(n, 0.0);
   const double weak = options.angle_gap * 2.0 / 3.0;
+  Progress progress("boundaries", n);
   for (std::size_t i = 0; i < n; ++i) {
+    if ((i & 4095) == 0) progress.update(i);
     Frame f = frame_from_normal(normals[i]);
     Gaps g = angular_gaps(pts, f, i, nb.of(i), nb.k);
     if (g.largest <= weak || two_sided(g)) continue;

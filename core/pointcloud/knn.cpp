@@ -3,6 +3,7 @@
 #include <nanoflann.hpp>
 
 #include "core/common/error.h"
+#include "core/common/progress.h"
 
 namespace ps::pointcloud {
 
@@ -73,7 +74,9 @@ Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k) {
   nb.index.resize(points.size() * k);
   nb.dist.resize(points.size() * k);
   std::vector<double> d2;
+  Progress progress("neighbours", points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
+    if ((i & 4095) == 0) progress.update(i);
     std::vector<int> idx = tree.knn(points[i], k + 1, &d2);
     // Drop the point itself (it is first unless duplicates exist: remove by index).
     int w = 0;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/common/error.h"
+#include "core/common/progress.h"
 #include "core/pointcloud/knn.h"
 
 namespace ps::pointcloud {
@@ -21,7 +22,9 @@ std::vector<int> eliminate_samples(const Points& cand, std::size_t fixed, std::s
   const std::size_t n = cand.size();
   std::vector<std::vector<std::pair<int, double>>> nbrs(n);
   std::vector<double> weight(n, 0.0);
+  Progress progress("sampling", n);
   for (std::size_t i = 0; i < n; ++i) {
+    if ((i & 4095) == 0) progress.update(i);
     for (int j : tree.radius(cand[i], r2)) {
       if (std::size_t(j) == i) continue;
       double d = (cand[std::size_t(j)] - cand[i]).norm();

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/common/error.h"
+#include "core/common/log.h"
 #include "core/pointcloud/sampling.h"
 
 namespace ps::pointcloud::shapes {
@@ -31,6 +32,7 @@ void check_sampling(const Sampling& s, const char* what) {
 }
 
 Cloud generate(const Surface& surf, const Sampling& s) {
+  log::ScopedTimer timer("generate " + std::to_string(s.n) + " points");
   Rng rng(s.seed);
   // Spacing of a hexagonal lattice with n points on this area; boundary curves are sampled a little
   // denser than that since a boundary point has half the neighbours.
