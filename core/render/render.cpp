@@ -1,0 +1,436 @@
+#include "core/render/render.h"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkArrowSource.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/render/gl_context.h"
+#include "core/render/splats.h"
+
+namespace ps::render {
+
+namespace {
+
+constexpr double kSplatFactor = 1.0;  // splat radius / 4th-neighbour distance (see Scene::splat_radius)
+const Rgb kPink = {1.0, 0.41, 0.71};
+const Rgb kBlue = {0.10, 0.25, 0.95};
+
+bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+Eigen::AlignedBox3d bounds_of(const Scene& scene) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : scene.points.positions) box.extend(p);
+  for (const auto& p : scene.nodes) box.extend(p);
+  for (const auto& r : scene.patch_rects) {
+    box.extend(Vec3(r.min().x(), r.min().y(), 0));
+    box.extend(Vec3(r.max().x(), r.max().y(), 0));
+  }
+  return box;
+}
+
+vtkSmartPointer<vtkActor> actor_of(vtkPolyData* poly, bool shaded) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  auto* prop = actor->GetProperty();
+  if (shaded) {
+    prop->SetAmbient(0.18);
+    prop->SetDiffuse(0.82);
+    prop->SetSpecular(0.12);
+    prop->SetSpecularPower(24);
+  } else {
+    prop->LightingOff();  // the domain is a flat map: true colours
+  }
+  return actor;
+}
+
+// Polylines (3-D, or the (θ1, θ2) plane lifted to height z when `flat`).
+vtkSmartPointer<vtkActor> lines_actor(const std::vector<std::vector<Vec3>>& lines, const Rgb& color, double width,
+                                      bool flat, double z) {
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& line : lines) {
+    if (line.size() < 2) continue;
+    cells->InsertNextCell(vtkIdType(line.size()));
+    for (const auto& p : line) cells->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), flat ? z : p.z()));
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(pts);
+  poly->SetLines(cells);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetLineWidth(float(width));
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+std::vector<std::vector<Vec3>> box_outlines(const std::vector<Eigen::AlignedBox2d>& boxes) {
+  std::vector<std::vector<Vec3>> out;
+  for (const auto& b : boxes) {
+    Vec3 a(b.min().x(), b.min().y(), 0), c(b.max().x(), b.max().y(), 0);
+    out.push_back({a, Vec3(c.x(), a.y(), 0), c, Vec3(a.x(), c.y(), 0), a});
+  }
+  return out;
+}
+
+std::vector<std::vector<Vec3>> polylines(const std::vector<io::Polyline>& lines) {
+  std::vector<std::vector<Vec3>> out;
+  for (const auto& l : lines) out.push_back(l.points);
+  return out;
+}
+
+// Glyphs (spheres or arrows) at points, oriented along vectors when given.
+vtkSmartPointer<vtkActor> glyph_actor(const Points& at, const Points* vectors, double scale, const Rgb& color,
+                                      bool arrows) {
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto vec = vtkSmartPointer<vtkDoubleArray>::New();
+  vec->SetNumberOfComponents(3);
+  vec->SetName("v");
+  double vmax = 0;
+  if (vectors)
+    for (const auto& v : *vectors) vmax = std::max(vmax, v.norm());
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    if (arrows) {
+      // The arrow ends at the point it acts on (the paper's figures): start = point - vector.
+      Vec3 v = vmax > 0 ? Vec3((*vectors)[i] / vmax * scale) : Vec3(0, 0, -scale);
+      Vec3 s = at[i] - v;
+      pts->InsertNextPoint(s.data());
+      vec->InsertNextTuple3(v.x(), v.y(), v.z());
+    } else {
+      pts->InsertNextPoint(at[i].data());
+      vec->InsertNextTuple3(0, 0, 1);
+    }
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(pts);
+  poly->GetPointData()->SetVectors(vec);
+  auto glyph = vtkSmartPointer<vtkGlyph3D>::New();
+  glyph->SetInputData(poly);
+  if (arrows) {
+    auto arrow = vtkSmartPointer<vtkArrowSource>::New();
+    arrow->SetTipResolution(16);
+    arrow->SetShaftResolution(12);
+    glyph->SetSourceConnection(arrow->GetOutputPort());
+    glyph->SetVectorModeToUseVector();
+    glyph->SetScaleModeToScaleByVector();
+    glyph->SetScaleFactor(1.0);
+  } else {
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    sphere->SetRadius(scale);
+    glyph->SetSourceConnection(sphere->GetOutputPort());
+    glyph->SetScaleModeToDataScalingOff();
+    glyph->OrientOff();
+  }
+  glyph->Update();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(glyph->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetSpecular(0.3);
+  return actor;
+}
+
+// About 5 round values (1, 2 or 5 × 10^k apart) inside [lo, hi]; exact zero where the range crosses it.
+std::vector<double> nice_ticks(double lo, double hi) {
+  double span = hi - lo;
+  if (!(span > 0)) return {lo};
+  double raw = span / 4, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag * (raw / mag < 1.5 ? 1 : raw / mag < 3.5 ? 2 : raw / mag < 7.5 ? 5 : 10);
+  std::vector<double> t;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * span; v += step)
+    t.push_back(std::abs(v) < 1e-9 * step ? 0.0 : v);
+  return t;
+}
+
+std::vector<double> category_ticks(const ColorField& f) {
+  std::vector<double> t;
+  int every = std::max(1, f.categories / 10);
+  for (int i = 0; i < f.categories; i += every) t.push_back(f.min + i);
+  return t;
+}
+
+vtkSmartPointer<vtkScalarBarActor> scalar_bar(const ColorField& f, int width, int height) {
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  if (f.kind == FieldKind::categorical) {
+    lut->SetNumberOfTableValues(std::max(1, f.categories));
+    for (int i = 0; i < f.categories; ++i) {
+      Rgb c = category_color(i);
+      lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
+    }
+    lut->SetTableRange(f.min - 0.5, f.max + 0.5);
+  } else {
+    const int n = 256;
+    lut->SetNumberOfTableValues(n);
+    for (int i = 0; i < n; ++i) {
+      Rgb c = scalar_color(double(i) / (n - 1));
+      lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
+    }
+    double lo = f.min, hi = f.max;
+    if (!(hi > lo)) hi = lo + (lo == 0 ? 1 : std::abs(lo) * 1e-6);
+    lut->SetTableRange(lo, hi);
+  }
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(lut);
+  bar->SetTitle(f.label.c_str());
+  auto labels = vtkSmartPointer<vtkDoubleArray>::New();
+  double range[2];
+  lut->GetTableRange(range);
+  for (double v : f.kind == FieldKind::categorical ? category_ticks(f) : nice_ticks(range[0], range[1]))
+    labels->InsertNextValue(v);
+  bar->SetCustomLabels(labels);
+  bar->UseCustomLabelsOn();
+  bar->SetLabelFormat(f.kind == FieldKind::categorical ? "%.0f" : "%-#.3g");
+  bar->SetMaximumNumberOfColors(256);
+  bar->UnconstrainedFontSizeOn();
+  int font = std::max(11, height / 34);
+  for (auto* tp : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    tp->SetColor(0.1, 0.1, 0.1);
+    tp->ShadowOff();
+    tp->ItalicOff();
+    tp->BoldOff();
+    tp->SetFontFamilyToArial();
+    tp->SetFontSize(font);
+  }
+  bar->GetTitleTextProperty()->BoldOn();
+  bar->SetVerticalTitleSeparation(font / 2);
+  bar->SetBarRatio(0.3);
+  bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  double bw = std::clamp(140.0 / width, 0.08, 0.2);
+  bar->GetPositionCoordinate()->SetValue(1.0 - bw - 0.015, 0.12);
+  bar->SetWidth(bw);
+  bar->SetHeight(0.72);
+  return bar;
+}
+
+vtkSmartPointer<vtkTextActor> title_actor(const std::string& text, int height) {
+  auto t = vtkSmartPointer<vtkTextActor>::New();
+  t->SetInput(text.c_str());
+  auto* tp = t->GetTextProperty();
+  tp->SetColor(0.1, 0.1, 0.1);
+  tp->SetFontSize(std::max(12, height / 28));
+  tp->SetFontFamilyToArial();
+  tp->BoldOn();
+  tp->ShadowOff();
+  tp->SetJustificationToCentered();
+  tp->SetVerticalJustificationToTop();
+  t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  t->GetPositionCoordinate()->SetValue(0.5, 0.975);
+  return t;
+}
+
+}  // namespace
+
+void validate(const Scene& scene, const ImageOptions& o, bool need_file) {
+  if (need_file) {
+    require(!o.file.empty(), "file is required (a .png path)");
+    require(file_extension(o.file) == "png", "file must end in .png: '" + o.file + "'");
+  }
+  require(o.width >= 16 && o.height >= 16 && o.width <= kMaxImageSide && o.height <= kMaxImageSide,
+          "width and height must be in [16, " + std::to_string(kMaxImageSide) + "] (got " + std::to_string(o.width) +
+              "x" + std::to_string(o.height) + ")");
+  const auto& d = scene.points;
+  require(!d.positions.empty(), "nothing to render: the object has no points");
+  require(d.normals.empty() || d.normals.size() == d.positions.size(), "normals and positions differ in number");
+  for (const auto& p : d.positions) require(finite(p), "a point position is not finite (NaN or infinity)");
+  for (const auto& a : d.arrays)
+    require(a.components >= 1 && a.values.size() == d.positions.size() * std::size_t(a.components),
+            "array '" + a.name + "' does not have one value per point");
+  require(scene.markers.force_points.size() == scene.markers.forces.size(),
+          "force markers: points and vectors differ in number");
+  require(std::isfinite(scene.splat_radius) && scene.splat_radius >= 0, "splat radius must be >= 0");
+  if (!o.camera.automatic) {
+    const auto& c = o.camera;
+    require(finite(c.position) && finite(c.focal) && finite(c.up), "camera vectors must be finite");
+    require((c.position - c.focal).norm() > 0, "camera position and focal point coincide");
+    require(c.up.cross(c.position - c.focal).norm() > 1e-12 * c.up.norm() * (c.position - c.focal).norm(),
+            "camera up vector is parallel to the view direction");
+  }
+  for (int k = 0; k < 3; ++k)
+    require(o.background[k] >= 0 && o.background[k] <= 1, "background components must be in [0, 1]");
+}
+
+Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) {
+  log::ScopedTimer timer("render", log::Level::verbose);
+  double t0 = log::now();
+  validate(scene, o, false);
+  const bool domain = scene.view == View::domain;
+  const auto& data = scene.points;
+  ColorField field = resolve_field(scene, o.color, o);
+
+  Eigen::AlignedBox3d box = bounds_of(scene);
+  double diag = std::max(box.sizes().norm(), 1e-12);
+  // Domain views are flat: the points, then lines, then nodes and markers stacked just above them.
+  const double lift = 1e-3 * diag;
+
+  double t_field = log::now();
+  std::vector<double> radii;
+  if (scene.splat_radius > 0) {
+    radii.assign(data.positions.size(), scene.splat_radius);
+  } else {
+    radii = kth_neighbour_distance(data.positions, 4);
+    for (auto& r : radii) r = kSplatFactor * (r > 0 ? r : 1e-3 * diag);
+  }
+  double mean_radius = 0;
+  for (double r : radii) mean_radius += r;
+  mean_radius /= double(radii.size());
+
+  double t_radii = log::now();
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(o.background[0], o.background[1], o.background[2]);
+  // FXAA: one screen-space pass; on llvmpipe 4× multisampling tripled the draw time of 200,000 splats.
+  renderer->SetUseFXAA(o.antialias);
+  Points flat_normals;  // domain: discs face +z
+  auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ());
+  renderer->AddActor(actor_of(splats, !domain));
+  double t_splats = log::now();
+
+  if (domain) {
+    renderer->AddActor(lines_actor(box_outlines(scene.patch_rects), {0.1, 0.1, 0.1}, 1.5, true, lift));
+    renderer->AddActor(lines_actor(box_outlines(scene.supports), {0.45, 0.45, 0.45}, 1.0, true, 1.5 * lift));
+  }
+  renderer->AddActor(lines_actor(polylines(scene.seams), {0.35, 0.35, 0.35}, 2.0, domain, 2 * lift));
+  renderer->AddActor(lines_actor(polylines(scene.cracks), {0.35, 0.0, 0.05}, 3.0, domain, 3 * lift));
+  if (!scene.nodes.empty()) {
+    Points at = scene.nodes;
+    if (domain)
+      for (auto& p : at) p.z() = 4 * lift;
+    auto r = kth_neighbour_distance(at, 1);
+    for (auto& x : r) x = std::max(0.12 * x, 0.6 * mean_radius);
+    renderer->AddActor(actor_of(make_splats(at, {}, r, std::vector<Rgb>(at.size(), Rgb{0.05, 0.05, 0.05}), Vec3::UnitZ()),
+                                false));
+  }
+  if (!scene.zeros.empty()) {
+    Points at = scene.zeros;
+    if (domain)
+      for (auto& p : at) p.z() = 5 * lift;
+    renderer->AddActor(actor_of(make_splats(at, {}, std::vector<double>(at.size(), 0.012 * diag),
+                                            std::vector<Rgb>(at.size(), Rgb{0.9, 0.0, 0.0}), Vec3::UnitZ()),
+                                false));
+  }
+  if (!scene.markers.constraints.empty())
+    renderer->AddActor(glyph_actor(scene.markers.constraints, nullptr, std::max(0.008 * diag, 1.5 * mean_radius),
+                                   kPink, false));
+  if (!scene.markers.force_points.empty())
+    renderer->AddActor(glyph_actor(scene.markers.force_points, &scene.markers.forces, 0.15 * diag, kBlue, true));
+
+  bool bar = o.colorbar && (field.kind == FieldKind::scalar || field.kind == FieldKind::isolines ||
+                            field.kind == FieldKind::categorical);
+  if (bar) renderer->AddActor2D(scalar_bar(field, o.width, o.height));
+  std::string title = o.title.empty() ? scene.title : o.title;
+  if (!title.empty()) renderer->AddActor2D(title_actor(title, o.height));
+
+  // === Camera
+  vtkCamera* cam = renderer->GetActiveCamera();
+  Vec3 center = box.center();
+  double aspect = double(o.width) / o.height;
+  // Leave room for the scalar bar on the right and the title on top.
+  double free_w = bar ? 0.80 : 0.95, free_h = title.empty() ? 0.95 : 0.86;
+  if (!o.camera.automatic) {
+    cam->SetPosition(o.camera.position.data());
+    cam->SetFocalPoint(o.camera.focal.data());
+    cam->SetViewUp(o.camera.up.data());
+    renderer->ResetCameraClippingRange();
+  } else if (domain) {
+    // Parallel projection straight down: equal scales on both axes, so squares in θ stay squares.
+    cam->ParallelProjectionOn();
+    cam->SetFocalPoint(center.x(), center.y(), 0);
+    cam->SetPosition(center.x(), center.y(), diag * 2 + 1);
+    cam->SetViewUp(0, 1, 0);
+    Vec3 s = box.sizes();
+    double half_h = std::max(0.5 * s.y() / free_h, 0.5 * s.x() / (free_w * aspect));
+    cam->SetParallelScale(std::max(half_h * 1.04, 1e-9));
+    // Shift the view so the data sits in the free region (left of the bar, below the title).
+    double dx = 0.5 * (1 - free_w) * 2 * half_h * 1.04 * aspect, dy = 0.5 * (1 - free_h) * 2 * half_h * 1.04;
+    cam->SetFocalPoint(center.x() + dx, center.y() + dy, 0);
+    cam->SetPosition(center.x() + dx, center.y() + dy, diag * 2 + 1);
+    renderer->ResetCameraClippingRange();
+  } else {
+    // Oblique view from the front-right, slightly above, z up: shows depth and the top.
+    Vec3 dir = Vec3(0.55, -1.0, 0.55).normalized();
+    double radius = 0;
+    for (const auto& p : data.positions) radius = std::max(radius, (p - center).norm());
+    radius = std::max(radius, 1e-12);
+    double view_angle = 30.0;
+    cam->SetViewAngle(view_angle);
+    double half = std::tan(0.5 * view_angle * M_PI / 180.0);
+    // Distance at which the bounding sphere fits the free region's smaller half-extent.
+    double fit = std::min(free_h, free_w * aspect);
+    double dist = radius / std::sin(std::atan(half * fit)) * 1.15;  // 15 % margin
+    // Screen axes (dir points from the focal point to the camera).
+    Vec3 right = Vec3::UnitZ().cross(dir).normalized();
+    Vec3 true_up = dir.cross(right);
+    // Offset the focal point so the object is centred in the free region (left of the bar, below the title).
+    double view_h = 2 * dist * half;  // world height of the view at the focal plane
+    Vec3 focal = center + right * (0.5 * (1 - free_w) * view_h * aspect) + true_up * (0.5 * (1 - free_h) * view_h);
+    cam->SetFocalPoint(focal.data());
+    Vec3 pos = focal + dir * dist;
+    cam->SetPosition(pos.data());
+    cam->SetViewUp(0, 0, 1);
+    renderer->ResetCameraClippingRange();
+  }
+
+  double t_scene = log::now();
+  auto image = GlContext::get().render(o.width, o.height, {renderer.Get()});
+  double t_draw = log::now();
+  Image out = from_vtk(image);
+  log::detail("render: " + std::to_string(data.positions.size()) + " points, field " +
+              std::to_string(t_field - t0) + " s, radii " + std::to_string(t_radii - t_field) + " s, splats " +
+              std::to_string(t_splats - t_radii) + " s, extras " + std::to_string(t_scene - t_splats) + " s, draw " +
+              std::to_string(t_draw - t_scene) + " s, read back " + std::to_string(log::now() - t_draw) + " s");
+  if (info) {
+    info->field = field.name;
+    info->label = bar ? field.label : "";
+    info->min = field.min;
+    info->max = field.max;
+    info->checker_size = field.checker_size;
+    info->splat_radius = mean_radius;
+    info->points = data.positions.size();
+    info->seconds = log::now() - t0;
+  }
+  return out;
+}
+
+RenderInfo render_png(const Scene& scene, const ImageOptions& options) {
+  double t0 = log::now();
+  validate(scene, options, true);
+  RenderInfo info;
+  Image image = render_image(scene, options, &info);
+  write_png(options.file, image);
+  info.seconds = log::now() - t0;  // including the PNG encoding
+  return info;
+}
+
+}  // namespace ps::render

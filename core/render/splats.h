@@ -1,0 +1,25 @@
+#pragma once
+// Points drawn as small oriented discs (hexagons in each point's tangent plane), shaded with the point's
+// normal: the surface a point cloud stands for, without reconstructing a mesh. Built as ordinary
+// polygons so the standard VTK mapper shades, depth-sorts and multisamples them.
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "core/common/types.h"
+#include "core/render/field.h"
+
+class vtkPolyData;
+
+namespace ps::render {
+
+// Distance from each point to its k-th nearest other point (nanoflann kd-tree; coincident points count).
+std::vector<double> kth_neighbour_distance(const Points& points, int k);
+
+// Polygons: one regular `sides`-gon (circumradius radii[i]) per point, in the plane normal to normals[i] (or to
+// `fallback_normal` when normals is empty), with the point's colour and normal on its vertices.
+vtkSmartPointer<vtkPolyData> make_splats(const Points& points, const Points& normals, const std::vector<double>& radii,
+                                         const std::vector<Rgb>& colors, const Vec3& fallback_normal,
+                                         int sides = 6);
+
+}  // namespace ps::render

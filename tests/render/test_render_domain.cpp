@@ -1,0 +1,161 @@
+// Issue 4, acceptance 2: the domain view of a parameterized torus shows a checkerboard whose squares stay
+// squares, measured in the rendered image. The parameterization is the analytic conformal one of the
+// torus of revolution (math-notes §2): θ = (u, w(v)), w(v) = 2r/√(R²−r²) · atan(√((R−r)/(R+r)) tan(v/2)).
+// TODO(render): switch to ps::param's torus parameterization once it is merged (same test, real data).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/pointcloud/shapes.h"
+#include "core/render/render.h"
+#include "render_test_util.h"
+
+namespace ps::render {
+namespace {
+
+constexpr double R = 2, r = 1;
+
+Vec2 torus_theta(const Vec3& p) {
+  double u = std::atan2(p.y(), p.x());
+  double v = std::atan2(p.z(), std::hypot(p.x(), p.y()) - R);
+  double w = 2 * r / std::sqrt(R * R - r * r) * std::atan(std::sqrt((R - r) / (R + r)) * std::tan(0.5 * v));
+  return {u, w};
+}
+
+Scene torus_domain_scene(int n) {
+  auto cloud = pointcloud::shapes::torus(R, r, {n, 3});
+  Scene s;
+  s.view = View::domain;
+  std::vector<double> lambda;
+  Points position;
+  for (const auto& p : cloud.positions()) {
+    Vec2 t = torus_theta(p);
+    s.points.positions.emplace_back(t.x(), t.y(), 0.0);
+    lambda.push_back(std::hypot(p.x(), p.y()));  // conformal factor R + r cos v
+    position.push_back(p);
+  }
+  s.points.add_scalar("lambda", lambda);
+  s.points.add_vectors("position", position);
+  double half_w = M_PI * r / std::sqrt(R * R - r * r);
+  s.patch_rects.push_back(Eigen::AlignedBox2d(Vec2(-M_PI, -half_w), Vec2(M_PI, half_w)));
+  s.title = "torus domain";
+  return s;
+}
+
+// Lengths of the runs of equal checker colour along a line of pixels, ignoring the first and last run
+// (cut by the domain's edge) and anything that is neither checker colour (lines, background).
+std::vector<int> runs(const Image& im, bool horizontal, int fixed, int from, int to) {
+  auto cls = [&](int i) {
+    auto p = horizontal ? im.at(i, fixed) : im.at(fixed, i);
+    if (p[0] > 200 && p[1] > 200 && p[2] > 190 && p[0] < 250) return 0;  // light square (0.94 0.94 0.92)
+    if (p[0] > 170 && p[1] < 80 && p[2] < 80) return 1;                    // dark square (0.80 0.16 0.14)
+    return -1;
+  };
+  std::vector<int> out;
+  int cur = -2, len = 0;
+  for (int i = from; i < to; ++i) {
+    int c = cls(i);
+    if (c < 0) continue;  // a splat edge or outline: neither colour, skip
+    if (c == cur) {
+      ++len;
+    } else {
+      if (cur >= 0) out.push_back(len);
+      cur = c;
+      len = 1;
+    }
+  }
+  if (out.size() >= 2) out.erase(out.begin());  // first run is cut by the edge; the last was never pushed
+  return out;
+}
+
+double median(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+TEST(RenderDomain, CheckerboardSquaresStaySquare) {
+  test::no_display();
+  Scene s = torus_domain_scene(30000);
+  ImageOptions o;
+  o.file = test::out_dir() + "/torus_domain_checker.png";
+  o.width = 800;
+  o.height = 500;
+  o.color = "checkerboard";
+  const double size = 2 * M_PI / 16;
+  o.checker_size = size;
+  RenderInfo info = render_png(s, o);
+  EXPECT_DOUBLE_EQ(info.checker_size, size);
+  Image im = read_png(o.file);
+  ASSERT_EQ(im.width, 800);
+
+  // Pixels per θ unit from the patch rectangle's black outline (2π wide), below the title.
+  int left = im.width, right = 0, top = im.height, bottom = 0;
+  for (int y = im.height / 8; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      auto p = im.at(x, y);
+      bool black = p[0] < 70 && p[1] < 70 && p[2] < 70;
+      if (black) left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+    }
+  double px_per_unit = (right - left) / (2 * M_PI);
+  double height_units = (bottom - top) / px_per_unit;
+  // The domain is 2π × 2π r/√(R²−r²) (the torus's periods): its aspect ratio survives the view.
+  EXPECT_NEAR(height_units, 2 * M_PI * r / std::sqrt(R * R - r * r), 0.03);
+
+  std::vector<int> h, v;
+  for (int y = top + 20; y < bottom - 20; y += 7) {
+    auto rr = runs(im, true, y, left, right);
+    h.insert(h.end(), rr.begin(), rr.end());
+  }
+  for (int x = left + 20; x < right - 20; x += 7) {
+    auto rr = runs(im, false, x, top, bottom);
+    v.insert(v.end(), rr.begin(), rr.end());
+  }
+  ASSERT_GT(h.size(), 100u);
+  ASSERT_GT(v.size(), 100u);
+  double mh = median(h), mv = median(v), expected = size * px_per_unit;
+  EXPECT_NEAR(mh / mv, 1.0, 0.06) << "squares are " << mh << " x " << mv << " pixels";
+  EXPECT_NEAR(mh, expected, 0.08 * expected);
+  EXPECT_NEAR(mv, expected, 0.08 * expected);
+}
+
+TEST(RenderDomain, ExtrasAndFieldsRender) {
+  test::no_display();
+  Scene s = torus_domain_scene(8000);
+  s.nodes = {Vec3(0, 0, 0), Vec3(1, 0.5, 0), Vec3(-1, -0.5, 0)};
+  s.supports = {Eigen::AlignedBox2d(Vec2(-0.3, -0.3), Vec2(0.3, 0.3))};
+  io::Polyline crack;
+  crack.points = {Vec3(-2, -1, 0), Vec3(-1, 0, 0), Vec3(0.5, 1.2, 0)};
+  s.cracks.push_back(crack);
+  s.zeros = {Vec3(2, 1, 0)};
+  ImageOptions o;
+  o.width = 600;
+  o.height = 400;
+  for (const char* field : {"lambda", "theta1", "theta2", "z", "solid"}) {
+    o.color = field;
+    RenderInfo info;
+    Image im = render_image(s, o, &info);
+    EXPECT_EQ(info.field, field);
+    EXPECT_EQ(im.width, 600);
+    if (std::string(field) == "lambda") {
+      EXPECT_NEAR(info.min, R - r, 0.02);
+      EXPECT_NEAR(info.max, R + r, 0.02);
+    }
+    if (std::string(field) == "z") {  // a domain view's x/y/z are the 3-D positions
+      EXPECT_NEAR(info.min, -r, 0.02);
+      EXPECT_NEAR(info.max, r, 0.02);
+    }
+  }
+  // Crack polyline: dark red pixels along its middle segment.
+  o.color = "solid";
+  o.file = test::out_dir() + "/torus_domain_extras.png";
+  render_png(s, o);
+  Image im = read_png(o.file);
+  long crack_px = test::count_pixels(im, 0, 0, 600, 400, [](auto p) { return p[0] > 60 && p[0] < 120 && p[1] < 30 && p[2] < 40; });
+  EXPECT_GT(crack_px, 100);
+  long zero_px = test::count_pixels(im, 0, 0, 600, 400, [](auto p) { return p[0] > 200 && p[1] < 40 && p[2] < 40; });
+  EXPECT_GT(zero_px, 20);
+}
+
+}  // namespace
+}  // namespace ps::render
