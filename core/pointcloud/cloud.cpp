@@ -40,11 +40,19 @@ const Neighbours& Cloud::neighbours(int k) const {
   return neighbours_.get(key, [&] { return compute_neighbours(tree(), positions_, k); });
 }
 
-const Points& Cloud::normals() const {
-  if (!given_normals_.empty() && !normals_estimated_explicitly_) return given_normals_;
+bool Cloud::uses_given_normals() const { return !given_normals_.empty() && !normals_estimated_explicitly_; }
+
+StageKey Cloud::normal_key() const {
   StageKey key;
   key.add("k", normal_options_.k).add("method", normal_options_.method);
-  return normals_.get(key, [&] { return pointcloud::estimate_normals(positions_, normal_options_); });
+  return key;
+}
+
+std::uint64_t Cloud::normals_version() const { return uses_given_normals() ? 0 : normals_.version(); }
+
+const Points& Cloud::normals() const {
+  if (uses_given_normals()) return given_normals_;
+  return normals_.get(normal_key(), [&] { return pointcloud::estimate_normals(positions_, normal_options_); });
 }
 
 void Cloud::estimate_normals(const NormalOptions& options) {
@@ -62,7 +70,7 @@ Frame frame_from_normal(const Vec3& n) {
 const std::vector<Frame>& Cloud::frames() const {
   const Points& n = normals();
   StageKey key;
-  key.add("normals", normals_given() && !normals_estimated_explicitly_ ? 0 : normals_.version());
+  key.add("normals", normals_version());
   return frames_.get(key, [&] {
     std::vector<Frame> f(n.size());
     for (std::size_t i = 0; i < n.size(); ++i) f[i] = frame_from_normal(n[i]);
@@ -95,7 +103,7 @@ const BoundaryLoops& Cloud::boundaries() const {
   key.add("k", boundary_options_.k)
       .add("gap", boundary_options_.angle_gap)
       .add("min", boundary_options_.min_loop_points)
-      .add("normals", normals_given() && !normals_estimated_explicitly_ ? 0 : normals_.version());
+      .add("normals", normals_version());
   return boundaries_.get(key, [&] {
     return detect_boundaries(positions_, n, neighbours(boundary_options_.k), &tree(), boundary_options_);
   });
@@ -104,7 +112,9 @@ const BoundaryLoops& Cloud::boundaries() const {
 Cloud Cloud::subset(const std::vector<int>& keep) const {
   Points p, n;
   p.reserve(keep.size());
-  bool with_normals = !given_normals_.empty() || normals_.ready(StageKey().add("k", normal_options_.k).add("method", normal_options_.method));
+  // Normals travel with the points when they are known (given, or already estimated): a subset of a
+  // surface has the same normals, and re-estimating them near a new boundary would be worse.
+  bool with_normals = uses_given_normals() || normals_.ready(normal_key());
   const Points* src = with_normals ? &normals() : nullptr;
   for (int i : keep) {
     require(i >= 0 && std::size_t(i) < size(), "subset index out of range");

@@ -63,6 +63,10 @@ class Cloud {
   int nearest(const Vec3& q) const { return tree().nearest(q); }
 
  private:
+  bool uses_given_normals() const;
+  StageKey normal_key() const;
+  std::uint64_t normals_version() const;  // 0 for given normals: they never change
+
   Points positions_;
   Points given_normals_;
   NormalOptions normal_options_;
