@@ -103,6 +103,8 @@ Rgb scalar_color(double t) {
   return kStops[n - 1].c;
 }
 
+Rgb checker_color(int parity) { return kChecker[parity & 1]; }
+
 Rgb category_color(int label) {
   const int n = int(sizeof(kPalette) / sizeof(kPalette[0]));
   return kPalette[((label % n) + n) % n];

@@ -39,6 +39,8 @@ ColorField resolve_field(const Scene& scene, const std::string& name, const Imag
 
 // Sequential colour map for scalars (blue → light grey → red, perceptually ordered), t in [0, 1].
 Rgb scalar_color(double t);
+// The two checkerboard colours: parity 0 (⌊θ1/s⌋ + ⌊θ2/s⌋ even) and 1.
+Rgb checker_color(int parity);
 // Qualitative palette for labels (cycled).
 Rgb category_color(int label);
 

@@ -19,6 +19,8 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexture.h>
+#include <vtkFloatArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +68,38 @@ vtkSmartPointer<vtkActor> actor_of(vtkPolyData* poly, bool shaded) {
   } else {
     prop->LightingOff();  // the domain is a flat map: true colours
   }
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> checker_actor(vtkPolyData* splats, double size) {
+  auto tc = vtkSmartPointer<vtkFloatArray>::New();
+  tc->SetName("TCoords");
+  tc->SetNumberOfComponents(2);
+  tc->SetNumberOfTuples(splats->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i) {
+    double p[3];
+    splats->GetPoint(i, p);
+    tc->SetTuple2(i, p[0] / (2 * size), p[1] / (2 * size));  // one texel per square
+  }
+  splats->GetPointData()->SetTCoords(tc);
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(2, 2, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) {
+      Rgb c = checker_color(x + y);
+      for (int k = 0; k < 3; ++k)
+        static_cast<unsigned char*>(img->GetScalarPointer(x, y, 0))[k] = (unsigned char)std::lround(255 * c[std::size_t(k)]);
+    }
+  auto tex = vtkSmartPointer<vtkTexture>::New();
+  tex->SetInputData(img);
+  tex->InterpolateOff();
+  tex->RepeatOn();
+  tex->EdgeClampOff();
+  auto actor = actor_of(splats, false);
+  actor->GetMapper()->ScalarVisibilityOff();
+  actor->GetProperty()->SetColor(1, 1, 1);
+  actor->SetTexture(tex);
   return actor;
 }
 
@@ -314,7 +348,13 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
   renderer->SetUseFXAA(o.antialias);
   Points flat_normals;  // domain: discs face +z
   auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ());
-  renderer->AddActor(actor_of(splats, !domain));
+  if (domain && field.kind == FieldKind::checkerboard) {
+    // In the domain every splat vertex knows its own θ: a 2×2 checker texture with nearest filtering
+    // draws the squares' edges exactly, instead of at the resolution of the points.
+    renderer->AddActor(checker_actor(splats, field.checker_size));
+  } else {
+    renderer->AddActor(actor_of(splats, !domain));
+  }
   double t_splats = log::now();
 
   if (domain) {
@@ -369,11 +409,11 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
     cam->SetFocalPoint(center.x(), center.y(), 0);
     cam->SetPosition(center.x(), center.y(), diag * 2 + 1);
     cam->SetViewUp(0, 1, 0);
-    Vec3 s = box.sizes();
-    double half_h = std::max(0.5 * s.y() / free_h, 0.5 * s.x() / (free_w * aspect));
-    cam->SetParallelScale(std::max(half_h * 1.04, 1e-9));
+    Vec3 s = box.sizes() + Vec3::Constant(2 * mean_radius);  // splats reach a radius beyond the points
+    double half_h = std::max(0.5 * s.y() / free_h, 0.5 * s.x() / (free_w * aspect)) * 1.05;
+    cam->SetParallelScale(std::max(half_h, 1e-9));
     // Shift the view so the data sits in the free region (left of the bar, below the title).
-    double dx = 0.5 * (1 - free_w) * 2 * half_h * 1.04 * aspect, dy = 0.5 * (1 - free_h) * 2 * half_h * 1.04;
+    double dx = 0.5 * (1 - free_w) * 2 * half_h * aspect, dy = 0.5 * (1 - free_h) * 2 * half_h;
     cam->SetFocalPoint(center.x() + dx, center.y() + dy, 0);
     cam->SetPosition(center.x() + dx, center.y() + dy, diag * 2 + 1);
     renderer->ResetCameraClippingRange();
