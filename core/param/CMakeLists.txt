@@ -6,5 +6,9 @@ add_library(ps_param STATIC
   robust_laplacian.cpp
   harmonic.cpp
   integrate.cpp
+  chart.cpp
+  rectangle_map.cpp
+  torus_map.cpp
+  param_file.cpp
 )
 target_link_libraries(ps_param PUBLIC ps_pointcloud ps_io pointshell_suitesparse PRIVATE pointshell_warnings)

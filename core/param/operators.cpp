@@ -9,8 +9,11 @@
 
 namespace ps::param {
 
-GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k) : n_(cloud.size()), k_(k) {
-  require(k >= 3, "gradient: k must be at least 3 (got " + std::to_string(k) + ")");
+GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int order)
+    : n_(cloud.size()), k_(k), order_(order) {
+  require(order == 1 || order == 2, "gradient: order must be 1 or 2");
+  require(k >= (order == 1 ? 3 : 8), "gradient: k must be at least " + std::to_string(order == 1 ? 3 : 8) +
+                                         " for order " + std::to_string(order) + " (got " + std::to_string(k) + ")");
   require(cloud.size() > std::size_t(k), "gradient: the cloud has " + std::to_string(cloud.size()) +
                                              " points, fewer than k + 1 = " + std::to_string(k + 1));
   const pointcloud::Neighbours& nb = cloud.neighbours(k);
@@ -40,8 +43,28 @@ GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k) : n_(c
       throw Error("gradient: the neighbourhood of point " + std::to_string(i) +
                   " is degenerate (its " + std::to_string(k) +
                   " neighbours lie on a line in the tangent plane); use more neighbours or resample the cloud");
-    const Eigen::Matrix2d Ainv = A.inverse();
-    for (int a = 0; a < k; ++a) coef_[i * std::size_t(k) + a] = w[a] * (Ainv * d[a]);
+    if (order == 1) {
+      const Eigen::Matrix2d Ainv = A.inverse();
+      for (int a = 0; a < k; ++a) coef_[i * std::size_t(k) + a] = w[a] * (Ainv * d[a]);
+      continue;
+    }
+    // Quadratic fit in scaled coordinates (u, v)/h for conditioning; rows 0-1 of the solution are h·∇f.
+    using Vec5 = Eigen::Matrix<double, 5, 1>;
+    Eigen::Matrix<double, 5, 5> Q = Eigen::Matrix<double, 5, 5>::Zero();
+    std::vector<Vec5> b(static_cast<std::size_t>(k));
+    for (int a = 0; a < k; ++a) {
+      const Eigen::Vector2d u = d[a] / h;
+      b[a] << u[0], u[1], u[0] * u[0], u[0] * u[1], u[1] * u[1];
+      Q += w[a] * b[a] * b[a].transpose();
+    }
+    Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(Q);
+    if (!(ldlt.info() == Eigen::Success && ldlt.rcond() > 1e-9))
+      throw Error("gradient: the neighbourhood of point " + std::to_string(i) + " cannot carry a quadratic fit (its " +
+                  std::to_string(k) + " neighbours are too few or too flat); use more neighbours or resample the cloud");
+    for (int a = 0; a < k; ++a) {
+      const Vec5 c = ldlt.solve(w[a] * b[a]);
+      coef_[i * std::size_t(k) + a] = Eigen::Vector2d(c[0], c[1]) / h;
+    }
   }
 }
 

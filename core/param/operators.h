@@ -29,12 +29,16 @@ inline double unwrapped(const Eigen::VectorXd& f, int i, int j, const Cut* cut, 
 
 class GradientOperator {
  public:
-  // k nearest neighbours per point (k >= 3); uses cloud.neighbours(k) and cloud.frames().
+  // k nearest neighbours per point; uses cloud.neighbours(k) and cloud.frames().
+  // order 1: the paper's linear fit (k >= 3), gradient error O(h); order 2: the fit also carries the
+  // quadratic terms u², uv, v² (k >= 8), so the gradient at p is exact for quadratics in the tangent plane
+  // and its error O(h²): what the conformal factor and distortion measurements need (docs/param.md).
   // Throws ps::Error when a neighbourhood is degenerate (all neighbours on a line in the tangent plane).
-  GradientOperator(const pointcloud::Cloud& cloud, int k = 16);
+  GradientOperator(const pointcloud::Cloud& cloud, int k = 16, int order = 2);
 
   std::size_t size() const { return n_; }
   int k() const { return k_; }
+  int order() const { return order_; }
 
   // ∇f at point i (a tangent vector in R³).
   Vec3 at(int i, const Eigen::VectorXd& f, const Cut* cut = nullptr, double period = 1) const;
@@ -61,6 +65,7 @@ class GradientOperator {
  private:
   std::size_t n_ = 0;
   int k_ = 0;
+  int order_ = 2;
   std::vector<int> index_;             // n × k neighbour indices (a copy: the cloud's cache may move on)
   std::vector<pointcloud::Frame> frames_;
   std::vector<Eigen::Vector2d> coef_;  // n × k

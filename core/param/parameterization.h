@@ -2,6 +2,9 @@
 // The result of the global conformal parameterization (paper §3), as the later stages see it.
 // Written by core/param, read by core/shell (nodes, supports across seams), core/render and io.
 #include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -45,6 +48,16 @@ struct Parameterization {
   std::vector<Vec3> omega1, omega2;      // the chosen holomorphic 1-form (ω1, ω2 = *ω1) per point
   std::vector<std::array<double, 2>> periods;   // of the chosen form on the homology basis: {re, im}
   double seconds = 0;
+
+  // === Added by param-core (measurements and provenance; the fields above are the contract)
+  std::vector<double> distortion;        // σ1/σ2 of the least-squares Jacobian per point (0: excluded, near a zero)
+  double distortion_mean = 0, distortion_p95 = 0, distortion_max = 0;
+  std::vector<std::vector<Vec3>> basis;  // the 2g + b - 1 basis 1-forms (harmonic, per point)
+  std::vector<double> combination;       // coefficients of the chosen ω1 in that basis
+  std::string laplacian;                 // operator used: "robust" | "umbrella"
+  int k = 0;                             // its neighbours
+  std::uint64_t fingerprint = 0;         // Cloud::fingerprint() of the cloud it belongs to
+  std::vector<std::pair<std::string, double>> stage_seconds;  // where the time went
 };
 
 }  // namespace ps::param
