@@ -381,7 +381,7 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
                                 false));
   }
   if (!scene.markers.constraints.empty())
-    renderer->AddActor(glyph_actor(scene.markers.constraints, nullptr, std::max(0.008 * diag, 1.5 * mean_radius),
+    renderer->AddActor(glyph_actor(scene.markers.constraints, nullptr, std::max(0.012 * diag, 1.5 * mean_radius),
                                    kPink, false));
   if (!scene.markers.force_points.empty())
     renderer->AddActor(glyph_actor(scene.markers.force_points, &scene.markers.forces, 0.15 * diag, kBlue, true));
@@ -420,18 +420,23 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
   } else {
     // Oblique view from the front-right, slightly above, z up: shows depth and the top.
     Vec3 dir = Vec3(0.55, -1.0, 0.55).normalized();
-    double radius = 0;
-    for (const auto& p : data.positions) radius = std::max(radius, (p - center).norm());
-    radius = std::max(radius, 1e-12);
     double view_angle = 30.0;
     cam->SetViewAngle(view_angle);
     double half = std::tan(0.5 * view_angle * M_PI / 180.0);
-    // Distance at which the bounding sphere fits the free region's smaller half-extent.
-    double fit = std::min(free_h, free_w * aspect);
-    double dist = radius / std::sin(std::atan(half * fit)) * 1.15;  // 15 % margin
     // Screen axes (dir points from the focal point to the camera).
     Vec3 right = Vec3::UnitZ().cross(dir).normalized();
     Vec3 true_up = dir.cross(right);
+    // Nearest distance at which every point (and marker) lies inside the free region, 10 % margin: a point
+    // at depth z toward the camera and lateral offset x needs dist >= z + |x| / (tan(half angle) · extent).
+    double dist = 1e-9;
+    auto fit_point = [&](const Vec3& p) {
+      Vec3 d = p - center;
+      double z = d.dot(dir);
+      dist = std::max(dist, z + 1.1 * std::abs(d.dot(right)) / (half * aspect * free_w));
+      dist = std::max(dist, z + 1.1 * std::abs(d.dot(true_up)) / (half * free_h));
+    };
+    for (const auto& p : data.positions) fit_point(p);
+    for (const auto& p : scene.markers.constraints) fit_point(p);
     // Offset the focal point so the object is centred in the free region (left of the bar, below the title).
     double view_h = 2 * dist * half;  // world height of the view at the focal plane
     Vec3 focal = center + right * (0.5 * (1 - free_w) * view_h * aspect) + true_up * (0.5 * (1 - free_h) * view_h);

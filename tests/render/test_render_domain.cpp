@@ -157,5 +157,43 @@ TEST(RenderDomain, ExtrasAndFieldsRender) {
   EXPECT_GT(zero_px, 20);
 }
 
+// The surface view of the same parameterization: the checkerboard drawn on the torus (squares there
+// too, since the map is conformal), with the paper's markers: pink balls at constraints, blue arrows at
+// forces.
+TEST(RenderSurfaceChecker, TorusCheckerboardWithMarkers) {
+  test::no_display();
+  auto cloud = pointcloud::shapes::torus(R, r, {20000, 4});
+  Scene s;
+  s.points.positions = cloud.positions();
+  s.points.normals = cloud.normals();
+  std::vector<double> theta;
+  for (const auto& p : cloud.positions()) {
+    Vec2 t = torus_theta(p);
+    theta.push_back(t.x());
+    theta.push_back(t.y());
+  }
+  s.points.add("theta", 2, theta);
+  s.markers.constraints = {Vec3(R + r, 0, 0), Vec3(0, R + r, 0)};
+  s.markers.force_points = {Vec3(-(R + r), 0, 0)};
+  s.markers.forces = {Vec3(0, 0, -10)};
+  ImageOptions o;
+  o.file = test::out_dir() + "/torus_surface_checker.png";
+  o.width = 640;
+  o.height = 480;
+  o.color = "checkerboard";
+  o.checker_size = 2 * M_PI / 24;
+  o.title = "torus, conformal checkerboard";
+  render_png(s, o);
+  Image im = read_png(o.file);
+  auto pink = [](auto p) { return p[0] > 180 && p[1] > 50 && p[1] < 150 && p[2] > 100 && p[2] < 220 && p[0] > p[2] + 20; };
+  auto blue = [](auto p) { return p[2] > 120 && p[0] < 60 && p[1] < 110 && p[2] > p[1] + 40; };
+  auto red = [](auto p) { return p[0] > 90 && p[1] < 60 && p[2] < 60; };
+  auto light = [](auto p) { return p[0] > 150 && std::abs(p[0] - p[1]) < 12 && std::abs(p[1] - p[2]) < 15 && p[0] < 250; };
+  EXPECT_GT(test::count_pixels(im, 0, 0, 640, 480, pink), 30) << "no constraint balls";
+  EXPECT_GT(test::count_pixels(im, 0, 0, 640, 480, blue), 30) << "no force arrow";
+  EXPECT_GT(test::count_pixels(im, 0, 0, 640, 480, red), 5000);
+  EXPECT_GT(test::count_pixels(im, 0, 0, 640, 480, light), 5000);
+}
+
 }  // namespace
 }  // namespace ps::render
