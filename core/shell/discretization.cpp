@@ -255,6 +255,7 @@ Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Paramet
   // Quadrature points on the leaf cells, with their shape values (what assembly uses every step).
   const std::vector<CellPoint> points = leaf_quadrature(d.tree, options.quadrature_order);
   d.quadrature.resize(points.size());
+  const double t_shapes = log::now();
   {
     Progress progress("shell: shape functions", points.size() + cloud.size());
     for (std::size_t q = 0; q < points.size(); ++q) {
@@ -281,14 +282,16 @@ Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Paramet
     }
     progress.finish();
   }
+  const double per_point = (log::now() - t_shapes) / double(std::max<std::size_t>(1, points.size() + cloud.size()));
   const ReferenceFit fit = fit_reference_surface(cloud.positions(), d.cloud_points, d.node_count());
   d.reference = fit.nodal;
   d.fit = fit.report;
   d.seconds = log::now() - t0;
-  char buf[240];
-  std::snprintf(buf, sizeof buf, "%d nodes, %zu cells, %zu quadrature points, %s basis, eta %.3g; fit rms %.3g (%.2g of size)",
+  char buf[300];
+  std::snprintf(buf, sizeof buf, "%d nodes, %zu cells, %zu quadrature points, %s basis, eta %.3g; shape functions "
+                "%.2f us/point; fit rms %.3g (%.2g of size)",
                 d.node_count(), std::size_t(d.tree.leaf_count()), d.quadrature.size(), to_string(options.basis).c_str(),
-                d.eta, d.fit.rms, d.fit.relative_rms);
+                d.eta, per_point * 1e6, d.fit.rms, d.fit.relative_rms);
   timer.set_extra(buf);
   return d;
 }

@@ -18,13 +18,14 @@ ReferenceFit fit_reference_surface(const Points& positions, const std::vector<Sh
   require(node_count > 0, "shell: reference fit without nodes");
   const int n = node_count;
 
-  // Normal equations ΦᵀΦ X = Φᵀx, Φ_pI = φ_I(θ_p).
+  // Normal equations ΦᵀΦ X = Φᵀx with the sparse Φ_pI = φ_I(θ_p) (about 20 entries a row): forming
+  // ΦᵀΦ by a sparse product is ~10× cheaper than summing per-point outer products.
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
   Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(n, 3);
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
   std::size_t total = 0;
-  for (const ShapeValues& s : shapes) total += std::size_t(s.size()) * std::size_t(s.size());
+  for (const ShapeValues& s : shapes) total += std::size_t(s.size());
   triplets.reserve(total);
   for (std::size_t p = 0; p < shapes.size(); ++p) {
     const ShapeValues& s = shapes[p];
@@ -35,11 +36,12 @@ ReferenceFit fit_reference_surface(const Points& positions, const std::vector<Sh
       rhs.row(I) += s.N[a] * x;
       mean.row(I) += std::abs(s.N[a]) * x;
       mass[I] += std::abs(s.N[a]);
-      for (int b = 0; b < s.size(); ++b) triplets.emplace_back(I, s.nodes[std::size_t(b)], s.N[a] * s.N[b]);
+      triplets.emplace_back(int(p), I, s.N[a]);
     }
   }
-  Eigen::SparseMatrix<double> G(n, n);
-  G.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<double> Phi(int(shapes.size()), n);
+  Phi.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<double> G = (Phi.transpose() * Phi).pruned();
   double diag = 0;
   for (int I = 0; I < n; ++I) {
     require(mass[I] > 0, "shell: node " + std::to_string(I) +

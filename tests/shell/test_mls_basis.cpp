@@ -10,6 +10,7 @@
 
 #include "core/common/error.h"
 #include "core/shell/discretization.h"
+#include "core/shell/quadrature.h"
 #include "tests/shell/analytic_param.h"
 
 namespace ps::shell {
@@ -207,6 +208,75 @@ TEST_P(Reproduction, DerivativesMatchFiniteDifferences) {
     EXPECT_LT(err1, 1e-6 * scale1) << to_string(basis) << " " << to_string(w);
     EXPECT_LT(err2, 1e-5 * scale2) << to_string(basis) << " " << to_string(w);
   }
+}
+
+// Covering condition (paper §4.2, Klaas & Shephard): with the default η of each basis, every quadrature
+// point and every cloud point — edges and corners included — has at least m nodes and a well-conditioned
+// moment matrix, on a uniform plate, a graded tree (exp sector, 3 levels) and the periodic cylinder.
+// Measured minima (docs/shell.md): linear ≥ 5e-3, quadratic ≥ 1.7e-4, cubic ≥ 5e-6.
+TEST_P(Reproduction, CoveringWithTheDefaultEta) {
+  const Basis basis = GetParam();
+  const double floor = basis == Basis::linear ? 1e-3 : basis == Basis::quadratic ? 5e-5 : 1e-6;
+  for (int which = 0; which < 3; ++which) {
+    Built s = which == 0 ? make(testing::plate(1, 1, 3000), 300, basis)
+              : which == 1 ? make(testing::exp_sector(1.5, 1.0, 4000), 300, basis)
+                           : make(testing::open_cylinder(1, 2, 4000), 300, basis);
+    MlsOptions o;
+    o.basis = basis;
+    o.min_rcond = 1e-300;
+    double worst = 1;
+    int fewest = 1 << 20;
+    auto check = [&](int patch, const Vec2& t) {
+      ShapeValues v;
+      const MlsStatus st = mls_shape(o, t, s.sf.covering(patch, t), v, 2);
+      worst = std::min(worst, st.ok ? st.rcond : 0.0);
+      fewest = std::min(fewest, st.active);
+    };
+    for (const CellPoint& q : leaf_quadrature(s.tree, 3)) check(s.tree.cell(q.cell).patch, q.theta);
+    for (std::size_t p = 0; p < s.shape.param.theta.size(); ++p) check(s.shape.param.patch[p], s.shape.param.theta[p]);
+    EXPECT_GE(fewest, basis_size(basis)) << to_string(basis) << " shape " << which;
+    EXPECT_GE(worst, floor) << to_string(basis) << " shape " << which;
+  }
+}
+
+// η = 3 (the paper's value for a linear basis) is not enough for a quadratic basis on a graded tree:
+// some points see only two node columns with nonzero weight and A is singular.
+TEST(Covering, QuadraticNeedsMoreThanEta3OnAGradedTree) {
+  Built s = make(testing::exp_sector(1.5, 1.0, 4000), 300, Basis::quadratic, 3.0);
+  MlsOptions o;
+  o.basis = Basis::quadratic;
+  int failures = 0;
+  for (const CellPoint& q : leaf_quadrature(s.tree, 3)) {
+    ShapeValues v;
+    failures += mls_shape(o, q.theta, s.sf.covering(0, q.theta), v, 2).ok ? 0 : 1;
+  }
+  for (std::size_t p = 0; p < s.shape.param.theta.size(); ++p) {
+    ShapeValues v;
+    failures += mls_shape(o, s.shape.param.theta[p], s.sf.covering(0, s.shape.param.theta[p]), v, 2).ok ? 0 : 1;
+  }
+  EXPECT_GT(failures, 0);
+}
+
+// A degenerate support is a clear ps::Error naming the point, never NaN shape functions.
+TEST(Covering, DegenerateSupportIsAnErrorNamingThePoint) {
+  auto shape = testing::plate(1, 1, 2000);
+  DiscretizationOptions o;
+  o.target_nodes = 100;
+  o.basis = Basis::quadratic;
+  o.eta = 2.0;
+  o.boundary_margin = 0;
+  try {
+    discretize(*shape.cloud, shape.param, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("moment matrix singular at patch 0, θ = ("), std::string::npos) << m;
+    EXPECT_NE(m.find("quadratic basis needs 6"), std::string::npos) << m;
+    EXPECT_TRUE(m.find("quadrature point of cell") != std::string::npos || m.find("cloud point") != std::string::npos) << m;
+  }
+  Built s = make(testing::plate(1, 1, 500), 50, Basis::linear);
+  EXPECT_THROW(s.sf.evaluate(0, Vec2(40, 40)), Error);   // far outside every support
+  EXPECT_THROW(s.sf.evaluate(3, Vec2(0, 0)), Error);     // no such patch
 }
 
 INSTANTIATE_TEST_SUITE_P(Bases, Reproduction, ::testing::Values(Basis::linear, Basis::quadratic, Basis::cubic),
