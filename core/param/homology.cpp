@@ -1,0 +1,345 @@
+#include "core/param/homology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <sstream>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/param/harmonic.h"
+#include "core/param/periods.h"
+#include "core/pointcloud/cloud.h"
+#include "core/pointcloud/knn.h"
+
+namespace ps::param {
+
+namespace {
+
+std::string where(const Vec3& x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+  return s.str();
+}
+
+// Cloud points along a polyline, consecutive duplicates removed, treated as closed.
+std::vector<int> nearest_sequence(const pointcloud::Cloud& cloud, const Points& pts) {
+  std::vector<int> seq;
+  for (const Vec3& p : pts) {
+    int q = cloud.nearest(p);
+    if (seq.empty() || seq.back() != q) seq.push_back(q);
+  }
+  while (seq.size() > 1 && seq.front() == seq.back()) seq.pop_back();
+  return seq;
+}
+
+// The start points of the descending separatrices of a saddle: in each sector of the ring where
+// f < f(saddle), the ring point of lowest f. Sectors of fewer than 2 ring points are sampling noise.
+std::vector<int> descending_starts(const pointcloud::Cloud& cloud, const std::vector<double>& f,
+                                   const IndexedPoint& s) {
+  const Vec3& c = cloud.position(std::size_t(s.point));
+  const auto& fr = cloud.frames()[std::size_t(s.point)];
+  std::vector<std::pair<double, int>> ring;
+  for (int q : cloud.tree().radius(c, s.ring_outer)) {
+    Vec3 d = cloud.position(std::size_t(q)) - c;
+    if (d.norm() >= s.ring_inner) ring.push_back({std::atan2(d.dot(fr.t2), d.dot(fr.t1)), q});
+  }
+  std::sort(ring.begin(), ring.end());
+  const double fc = f[std::size_t(s.point)];
+  std::vector<int> sign(ring.size());
+  for (std::size_t j = 0; j < ring.size(); ++j) sign[j] = f[std::size_t(ring[j].second)] < fc ? -1 : 1;
+  // Runs (cyclic), then absorb runs shorter than 2 into their neighbours until stable.
+  auto runs = [&] {
+    std::vector<std::pair<std::size_t, std::size_t>> r;  // [start, length)
+    const std::size_t m = sign.size();
+    std::size_t start = 0;
+    while (start < m && sign[start] == sign[(start + m - 1) % m]) ++start;
+    if (start == m) return r;  // one sign all around
+    for (std::size_t j = 0; j < m;) {
+      std::size_t a = (start + j) % m, len = 1;
+      while (j + len < m && sign[(start + j + len) % m] == sign[a]) ++len;
+      r.push_back({a, len});
+      j += len;
+    }
+    return r;
+  };
+  for (int pass = 0; pass < 4; ++pass) {
+    auto r = runs();
+    bool changed = false;
+    for (auto [a, len] : r)
+      if (len < 2 && r.size() > 2) {
+        for (std::size_t j = 0; j < len; ++j) sign[(a + j) % sign.size()] *= -1;
+        changed = true;
+      }
+    if (!changed) break;
+  }
+  std::vector<int> starts;
+  for (auto [a, len] : runs()) {
+    if (sign[a] > 0) continue;
+    int best = ring[a].second;
+    for (std::size_t j = 0; j < len; ++j) {
+      int q = ring[(a + j) % ring.size()].second;
+      if (f[std::size_t(q)] < f[std::size_t(best)]) best = q;
+    }
+    starts.push_back(best);
+  }
+  return starts;
+}
+
+// Flags the cloud points within r of the given positions.
+void flag_near(const pointcloud::Cloud& cloud, const Points& pts, double r, std::vector<char>& flags) {
+  for (const Vec3& p : pts)
+    for (int q : cloud.tree().radius(p, r)) flags[std::size_t(q)] = 1;
+}
+
+// Appends MLS-projected points between a and b (exclusive) at most `step` apart.
+void bridge(const pointcloud::MlsProjector& mls, const Vec3 a, const Vec3 b, double step, Points& out) {
+  // a and b by value: they may refer into `out`, which grows here.
+  int pieces = int(std::ceil((b - a).norm() / step));
+  for (int i = 1; i < pieces; ++i) out.push_back(mls.project(a + (b - a) * (double(i) / pieces)).position);
+}
+
+}  // namespace
+
+double cut_band(const pointcloud::Cloud& cloud, int k) {
+  require(k >= 1 && std::size_t(k) < cloud.size(), "cut band: k out of range");
+  const auto& nb = cloud.neighbours(k);
+  double band = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) band = std::max(band, nb.dist_of(i)[k - 1]);
+  return band * 1.05;
+}
+
+Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band) {
+  require(loop.points.size() >= 3, "cut: a loop needs at least 3 points");
+  require(band > 0, "cut: band must be positive");
+  const Points& P = loop.points;
+  const std::size_t m = P.size();
+  pointcloud::KdTree curve(P);
+  const Points& normals = cloud.normals();
+  Cut cut;
+  cut.band = band;
+  cut.side.assign(cloud.size(), 0);
+  std::vector<char> seen(cloud.size(), 0);
+  for (const Vec3& p : P)
+    for (int q : cloud.tree().radius(p, band)) {
+      if (seen[std::size_t(q)]) continue;
+      seen[std::size_t(q)] = 1;
+      const Vec3& x = cloud.position(std::size_t(q));
+      int v = curve.nearest(x);
+      // Closest point on the two segments at the nearest vertex, and the direction of travel there.
+      double best = std::numeric_limits<double>::infinity();
+      Vec3 foot = P[std::size_t(v)], tangent = P[(std::size_t(v) + 1) % m] - P[(std::size_t(v) + m - 1) % m];
+      for (int s = -1; s <= 0; ++s) {
+        const Vec3& a = P[(std::size_t(v) + m + std::size_t(s + m)) % m];
+        const Vec3& b = P[(std::size_t(v) + m + std::size_t(s + m) + 1) % m];
+        Vec3 ab = b - a;
+        double t = ab.squaredNorm() > 0 ? std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        Vec3 y = a + t * ab;
+        if ((x - y).squaredNorm() < best) {
+          best = (x - y).squaredNorm();
+          foot = y;
+          if (ab.squaredNorm() > 0) tangent = ab;
+        }
+      }
+      if (std::sqrt(best) > band) continue;
+      Vec3 left = normals[std::size_t(q)].cross(tangent);
+      cut.side[std::size_t(q)] = (x - foot).dot(left) >= 0 ? 1 : -1;
+    }
+  return cut;
+}
+
+bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
+  const auto& nb = cloud.neighbours(k);
+  const std::size_t n = cloud.size();
+  std::vector<std::vector<int>> adj(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int* q = nb.of(i);
+    for (int j = 0; j < k; ++j) {
+      if (cut.jump(int(i), q[j]) != 0) continue;
+      adj[i].push_back(q[j]);
+      adj[std::size_t(q[j])].push_back(int(i));
+    }
+  }
+  int start = -1;
+  for (std::size_t i = 0; i < n && start < 0; ++i)
+    if (cut.side[i] == -1) start = int(i);
+  if (start < 0) return false;
+  std::vector<char> seen(n, 0);
+  std::queue<int> queue;
+  queue.push(start);
+  seen[std::size_t(start)] = 1;
+  while (!queue.empty()) {
+    int p = queue.front();
+    queue.pop();
+    if (cut.side[std::size_t(p)] == 1) return true;
+    for (int q : adj[std::size_t(p)])
+      if (!seen[std::size_t(q)]) {
+        seen[std::size_t(q)] = 1;
+        queue.push(q);
+      }
+  }
+  return false;
+}
+
+int intersection_number(const Loop& loop, const Cut& cut) {
+  int count = 0;
+  const auto& s = loop.nearest;
+  for (std::size_t i = 0; i < s.size(); ++i) count += cut.jump(s[i], s[(i + 1) % s.size()]);
+  return count;
+}
+
+Eigen::MatrixXi symplectic_basis(const Eigen::MatrixXi& I) {
+  const int n = int(I.rows());
+  require(I.cols() == n && n % 2 == 0, "symplectic basis: the intersection matrix must be square of even size");
+  require((I + I.transpose()).isZero(), "symplectic basis: the intersection matrix is not antisymmetric");
+  auto omega = [&](const Eigen::VectorXi& a, const Eigen::VectorXi& b) { return int(a.dot(I * b)); };
+  std::vector<Eigen::VectorXi> rest;
+  for (int i = 0; i < n; ++i) rest.push_back(Eigen::VectorXi::Unit(n, i));
+  Eigen::MatrixXi C(n, n);
+  for (int k = 0; k < n / 2; ++k) {
+    Eigen::VectorXi a = rest.front();
+    rest.erase(rest.begin());
+    auto it = std::find_if(rest.begin(), rest.end(), [&](const Eigen::VectorXi& b) { return std::abs(omega(a, b)) == 1; });
+    if (it == rest.end())
+      throw Error("homology: the loops' intersection matrix is not unimodular (a loop meets no other loop "
+                  "exactly once): the loops are dependent or do not span H1");
+    Eigen::VectorXi b = *it * omega(a, *it);
+    rest.erase(it);
+    for (auto& v : rest) v = v - omega(v, b) * a + omega(v, a) * b;
+    C.row(2 * k) = a.transpose();
+    C.row(2 * k + 1) = b.transpose();
+  }
+  return C;
+}
+
+HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& laplacian,
+                             const GradientOperator& gradient, const HomologyOptions& options) {
+  log::ScopedTimer timer("homology basis");
+  HomologyBasis hb;
+  hb.morse = fair_morse_function(cloud, options.morse);
+  const MorseFunction& m = hb.morse;
+  hb.genus = m.genus;
+  if (m.genus == 0) return hb;
+  if (m.boundaries > 0)
+    throw Error("homology: genus " + std::to_string(m.genus) + " with " + std::to_string(m.boundaries) +
+                " boundaries found; homology loops are computed for closed surfaces only (close the holes, "
+                "or parameterize a closed cloud)");
+  for (const auto& s : m.saddles)
+    if (s.index != -1)
+      throw Error("homology: a degenerate saddle (index " + std::to_string(s.index) + ") at " +
+                  where(cloud.position(std::size_t(s.point))) +
+                  ": two saddles are too close to be separated; resample the cloud more densely");
+
+  const double h = cloud.spacing();
+  const double band = options.band > 0 ? options.band : cut_band(cloud, options.operator_k);
+  FieldTracer tracer(cloud, m.gradient, options.trace);
+  std::vector<char> at_minimum(cloud.size(), 0);
+  const Vec3 minimum = cloud.position(std::size_t(m.minimum_point));
+  for (int q : cloud.tree().radius(minimum, 1.5 * h)) at_minimum[std::size_t(q)] = 1;
+
+  for (const auto& s : m.saddles) {
+    const Vec3 sx = cloud.position(std::size_t(s.point));
+    std::vector<int> starts = descending_starts(cloud, m.f, s);
+    if (starts.size() != 2)
+      throw Error("homology: the saddle at " + where(sx) + " has " + std::to_string(starts.size()) +
+                  " descending sectors instead of 2; the Morse function is too noisy there (try more neighbours)");
+    Curve c1 = tracer.trace(cloud.position(std::size_t(starts[0])), -1, &at_minimum);
+    // The second separatrix also stops where it comes within two band widths of the first one (away from
+    // the saddle): two strands of a loop closer than that would give the cut's band conflicting labels
+    // between them (a non-separating loop has no inside: facing strands can have opposite sides). The
+    // loop is closed there instead; its class changes by the loop formed by the two tails, and whether
+    // the loops still form a basis is checked below from the periods.
+    const double meet = 2 * band;
+    std::vector<char> target = at_minimum;
+    Points tail;
+    double run = 0;
+    for (std::size_t i = 1; i < c1.points.size(); ++i) {
+      run += (c1.points[i] - c1.points[i - 1]).norm();
+      if (run > 2 * s.ring_outer + meet) tail.push_back(c1.points[i]);
+    }
+    flag_near(cloud, tail, meet, target);
+    Curve c2 = tracer.trace(cloud.position(std::size_t(starts[1])), -1, &target);
+    for (const Curve* c : {&c1, &c2})
+      if (c->end != TraceEnd::target &&
+          !(c->end == TraceEnd::vanished && (cloud.position(std::size_t(c->end_point)) - minimum).norm() < 3 * h))
+        throw Error("homology: a descending curve from the saddle at " + where(sx) + " stopped (" +
+                    to_string(c->end) + ") at " + where(cloud.position(std::size_t(c->end_point))) +
+                    " before reaching the minimum at " + where(minimum) + "; the gradient field is too noisy "
+                    "(try more neighbours, or resample)");
+
+    // Close the loop: minimum (or the meeting point) → c1 reversed → saddle → c2 → back.
+    Loop loop;
+    loop.saddle = s.point;
+    std::size_t c1_end = c1.points.size() - 1;
+    bool met = c2.end == TraceEnd::target && !at_minimum[std::size_t(c2.end_point)];
+    if (met) {
+      // The point of c1 nearest to where c2 stopped.
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < c1.points.size(); ++i) {
+        double d = (c1.points[i] - c2.points.back()).squaredNorm();
+        if (d < best) best = d, c1_end = i;
+      }
+    }
+    const double step = tracer.step_length();
+    Points& P = loop.points;
+    if (!met) P.push_back(minimum);
+    for (std::size_t i = c1_end + 1; i-- > 0;) {
+      if (!P.empty()) bridge(tracer.projector(), P.back(), c1.points[i], step, P);
+      P.push_back(c1.points[i]);
+    }
+    bridge(tracer.projector(), P.back(), sx, step, P);
+    P.push_back(sx);
+    for (const Vec3& x : c2.points) {
+      bridge(tracer.projector(), P.back(), x, step, P);
+      P.push_back(x);
+    }
+    bridge(tracer.projector(), P.back(), P.front(), step, P);
+    for (std::size_t i = 0; i < P.size(); ++i) loop.length += (P[(i + 1) % P.size()] - P[i]).norm();
+    loop.nearest = nearest_sequence(cloud, P);
+    hb.loops.push_back(std::move(loop));
+  }
+
+  // === Cuts and checks.
+  const int g2 = int(hb.loops.size());
+  for (int i = 0; i < g2; ++i) {
+    hb.cuts.push_back(cut_along(cloud, hb.loops[std::size_t(i)], band));
+    if (!is_non_separating(cloud, hb.cuts.back(), options.morse.k))
+      throw Error("homology: the loop through the saddle at " +
+                  where(cloud.position(std::size_t(hb.loops[std::size_t(i)].saddle))) +
+                  " separates the surface (it bounds a region), so it is not a homology loop; the cut band (" +
+                  std::to_string(band) + ") may be too wide for the model's features: use fewer operator "
+                  "neighbours or resample more densely");
+  }
+  // === Periodic harmonic forms, one factorization for all (param-core's solver pins one point).
+  HarmonicSolver solver(laplacian, {});
+  for (const Cut& cut : hb.cuts) {
+    Eigen::VectorXd f = solver.solve_periodic(cut);
+    hb.forms.push_back(gradient.gradient(f, &cut));
+  }
+  hb.loop_periods.resize(g2, g2);
+  hb.intersection = Eigen::MatrixXi::Zero(g2, g2);
+  double worst = 0;
+  for (int i = 0; i < g2; ++i)
+    for (int j = 0; j < g2; ++j) {
+      double p = line_integral(cloud, hb.loops[std::size_t(i)], hb.forms[std::size_t(j)]);
+      hb.loop_periods(i, j) = p;
+      worst = std::max(worst, std::abs(p - std::round(p)));
+      hb.intersection(i, j) = int(std::lround(p));
+    }
+  if (worst > 0.25 || !(hb.intersection + hb.intersection.transpose()).isZero() ||
+      !hb.intersection.diagonal().isZero()) {
+    std::ostringstream s;
+    s << hb.loop_periods;
+    throw Error("homology: the periods of the loops' dual forms are not the integer, antisymmetric intersection "
+                "numbers they must be (a cut does not match its loop, or the forms are inaccurate): [" + s.str() +
+                "]; try more neighbours or resample");
+  }
+  hb.symplectic = symplectic_basis(hb.intersection);
+  timer.set_extra("genus " + std::to_string(hb.genus) + ", " + std::to_string(g2) + " loops, band " +
+                  std::to_string(band));
+  return hb;
+}
+
+}  // namespace ps::param

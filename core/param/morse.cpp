@@ -1,0 +1,190 @@
+#include "core/param/morse.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <queue>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/param/harmonic.h"
+#include "core/param/laplacian.h"
+#include "core/param/operators.h"
+#include "core/pointcloud/cloud.h"
+
+namespace ps::param {
+
+namespace {
+
+// Symmetrized k-neighbour graph as adjacency lists with edge lengths.
+std::vector<std::vector<std::pair<int, double>>> symmetric_graph(const pointcloud::Cloud& cloud, int k) {
+  const auto& nb = cloud.neighbours(k);
+  std::vector<std::vector<std::pair<int, double>>> adj(cloud.size());
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    const int* q = nb.of(p);
+    const double* d = nb.dist_of(p);
+    for (int j = 0; j < k; ++j) {
+      adj[p].push_back({q[j], d[j]});
+      adj[std::size_t(q[j])].push_back({int(p), d[j]});
+    }
+  }
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end(), [](auto& x, auto& y) { return x.first == y.first; }), a.end());
+  }
+  return adj;
+}
+
+}  // namespace
+
+std::vector<double> graph_distances(const pointcloud::Cloud& cloud, int k, const std::vector<int>& sources) {
+  auto adj = symmetric_graph(cloud, k);
+  std::vector<double> dist(cloud.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (int s : sources) {
+    dist[std::size_t(s)] = 0;
+    heap.push({0, s});
+  }
+  while (!heap.empty()) {
+    auto [d, p] = heap.top();
+    heap.pop();
+    if (d > dist[std::size_t(p)]) continue;
+    for (auto [q, w] : adj[std::size_t(p)])
+      if (d + w < dist[std::size_t(q)]) {
+        dist[std::size_t(q)] = d + w;
+        heap.push({d + w, q});
+      }
+  }
+  return dist;
+}
+
+MorseFunction fair_morse_function(const pointcloud::Cloud& cloud, const MorseOptions& options) {
+  log::ScopedTimer timer("morse function");
+  const std::size_t n = cloud.size();
+  require(options.k >= 6, "Morse function: k must be at least 6");
+  require(n > std::size_t(4 * std::max(options.k, options.gradient_k)),
+          "Morse function: the cloud has only " + std::to_string(n) + " points for k = " +
+              std::to_string(options.k));
+  const auto& loops = cloud.boundaries().loops;
+  const auto& is_boundary = cloud.boundaries().is_boundary;
+  MorseFunction m;
+  m.boundaries = int(loops.size());
+
+  // === Dirichlet sets: the extremes of a graph diameter, or the boundary loops (see the header).
+  if (loops.empty()) {
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& p : cloud.positions()) centroid += p;
+    centroid /= double(n);
+    int far = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if ((cloud.position(i) - centroid).norm() > (cloud.position(std::size_t(far)) - centroid).norm()) far = int(i);
+    auto d0 = graph_distances(cloud, options.k, {far});
+    int a = int(std::max_element(d0.begin(), d0.end()) - d0.begin());
+    require(std::isfinite(d0[std::size_t(a)]),
+            "Morse function: the neighbour graph (k = " + std::to_string(options.k) +
+                ") has separate pieces; use more neighbours or a cloud of one piece");
+    auto d1 = graph_distances(cloud, options.k, {a});
+    int b = int(std::max_element(d1.begin(), d1.end()) - d1.begin());
+    m.minimum = {a};
+    m.maximum = {b};
+  } else {
+    m.minimum = loops[0];
+    if (loops.size() == 1) {
+      auto d = graph_distances(cloud, options.k, loops[0]);
+      int b = int(std::max_element(d.begin(), d.end()) - d.begin());
+      require(std::isfinite(d[std::size_t(b)]), "Morse function: the neighbour graph has separate pieces");
+      m.maximum = {b};
+    } else {
+      for (std::size_t l = 1; l < loops.size(); ++l) m.maximum.insert(m.maximum.end(), loops[l].begin(), loops[l].end());
+    }
+  }
+  m.minimum_point = m.minimum.front();
+  m.maximum_point = m.maximum.front();
+
+  // === Harmonic function with the paper's umbrella operator (param-core's symmetric form, weights 1/|e|
+  // on the symmetrized graph). Its weights are positive, so f is a weighted mean of its neighbours off the
+  // Dirichlet sets: no spurious extrema (discrete maximum principle), which is what topology needs. The
+  // robust (cotan) operator is more accurate for the 1-forms but has no maximum principle.
+  Laplacian lap = umbrella_laplacian(cloud, options.k);
+  std::vector<int> fixed = m.minimum;
+  fixed.insert(fixed.end(), m.maximum.begin(), m.maximum.end());
+  HarmonicSolver solver(lap, fixed);
+  Eigen::VectorXd values(Eigen::Index(fixed.size()));
+  for (std::size_t i = 0; i < fixed.size(); ++i) values(Eigen::Index(i)) = i < m.minimum.size() ? 0.0 : 1.0;
+  Eigen::VectorXd sol = solver.solve(values);
+  m.f.assign(sol.data(), sol.data() + sol.size());
+  GradientOperator grad(cloud, options.gradient_k);
+  m.gradient = grad.gradient(sol);
+
+  // === Critical points by index, away from the Dirichlet sets and boundaries (their stencils are cut).
+  // A ring that encloses a Dirichlet point sees its index (+1), so candidates are excluded within a ring
+  // radius of the Dirichlet sets and of the boundary, and clusters whose ring still reaches one are
+  // dropped (a saddle that close to the extremes would be a sampling artefact).
+  std::vector<char> excluded(n, 0), singular(n, 0);
+  for (int i : m.minimum) singular[std::size_t(i)] = 1;
+  for (int i : m.maximum) singular[std::size_t(i)] = 1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_boundary[i]) singular[i] = 1;
+  const double exclusion = (options.index.ring_inner + options.index.ring_width + 1) * cloud.spacing();
+  auto exclude_around = [&](int i) {
+    for (int q : cloud.tree().radius(cloud.position(std::size_t(i)), exclusion)) excluded[std::size_t(q)] = 1;
+  };
+  for (int i : m.minimum) exclude_around(i);
+  for (int i : m.maximum) exclude_around(i);
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_boundary[i]) exclude_around(int(i));
+  const auto& f = m.f;
+  auto changes = sign_changes(cloud, options.k, [&](int p, int q) { return f[std::size_t(q)] - f[std::size_t(p)]; });
+  auto found = find_indexed_points(cloud, m.gradient, changes, excluded, singular, options.index);
+
+  int extra_extrema = 0, unreliable = 0, dropped = 0;
+  for (auto& c : found) {
+    if (c.touches_singular) {
+      ++dropped;
+      continue;
+    }
+    {
+      const Vec3& x = cloud.position(std::size_t(c.point));
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "morse: index %d at point %d (%.4g, %.4g, %.4g), %d sign changes, %zu candidates, extent %.3g, "
+                    "ring %.3g-%.3g%s%s",
+                    c.index, c.point, x.x(), x.y(), x.z(), c.sign_changes, c.members.size(), c.extent, c.ring_inner,
+                    c.ring_outer, c.reliable ? "" : ", unreliable", c.touches_singular ? ", next to a Dirichlet set" : "");
+      log::detail(line);
+    }
+    if (!c.reliable) ++unreliable;
+    if (c.index > 0) extra_extrema += c.index;
+    else {
+      m.saddle_count -= c.index;
+      m.saddles.push_back(c);
+    }
+  }
+  m.extrema = std::max<int>(int(loops.size()), 2);
+  m.euler = m.extrema + extra_extrema - m.saddle_count;
+  std::ostringstream what;
+  what << "found " << m.extrema << " extrema (the Dirichlet sets)";
+  if (extra_extrema) what << " plus " << extra_extrema << " other extrema";
+  what << " and " << m.saddle_count << " saddles";
+  if (unreliable) what << " (" << unreliable << " decided on an unreliable ring)";
+  if (dropped) what << " (" << dropped << " candidates next to the Dirichlet sets or the boundary ignored)";
+  what << ", Euler characteristic " << m.euler << " with " << loops.size() << " boundaries capped";
+  if (extra_extrema)
+    throw Error("Morse function is not fair: " + what.str() +
+                "; the sampling is too irregular for k = " + std::to_string(options.k) +
+                " (try more neighbours, or resample the cloud)");
+  if (m.euler > 2 || (m.euler % 2) != 0)
+    throw Error("topology: " + what.str() + ", which no closed orientable surface has (χ must be even and at most 2); "
+                "the cloud may be non-manifold, noisy or too sparse here: try more neighbours, a larger index "
+                "ring, or resample");
+  m.genus = (2 - m.euler) / 2;
+  timer.set_extra(what.str() + ", genus " + std::to_string(m.genus));
+  return m;
+}
+
+}  // namespace ps::param

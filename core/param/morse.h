@@ -1,0 +1,53 @@
+#pragma once
+// A fair Morse function on the point cloud and the topology it reveals (paper §3.3, "Computing homology
+// basis using fair Morse function"; Ni, Garland, Hart 2004).
+//
+// The function is harmonic between a minimum set (f = 0) and a maximum set (f = 1): harmonic functions
+// have the fewest critical points, so on a closed genus-g surface there is one minimum, one maximum and
+// 2g saddles. Boundaries are handled by treating every boundary loop as a Dirichlet set: the first loop
+// is the minimum, the others the maxima (with one loop, the maximum is the point farthest from it along
+// the neighbour graph); then, on the surface with its b holes capped, the caps are the extrema and
+//   χ(capped) = 2 − 2g = #extrema − #saddles,   extrema = max(b, 2),
+// so an annulus has no saddle, a pair of pants (the opened bunny) one, a closed torus two.
+// Saddles are found by index (core/param/critical_points.h); the genus is computed from the counts and
+// an inconsistent count is an error saying what was found.
+#include <vector>
+
+#include "core/common/types.h"
+#include "core/param/critical_points.h"
+
+namespace ps::pointcloud {
+class Cloud;
+}
+
+namespace ps::param {
+
+struct MorseOptions {
+  int k = 12;            // neighbours of the Laplacian graph (symmetrized) and of the sign-change stencils
+  int gradient_k = 16;   // neighbours of the least-squares tangent-plane gradient (param-core GradientOperator)
+  IndexOptions index;    // candidate clustering and the rings that decide the index
+};
+
+struct MorseFunction {
+  std::vector<double> f;                 // per point, in [0, 1]
+  std::vector<Vec3> gradient;            // tangent-plane least-squares gradient of f
+  std::vector<int> minimum, maximum;     // the Dirichlet sets (f = 0, f = 1)
+  int minimum_point = -1, maximum_point = -1;  // a representative point of each
+  std::vector<IndexedPoint> saddles;     // found by index, index < 0 (multiplicity -index)
+  int extrema = 0;                       // counting each Dirichlet set (cap) once
+  int saddle_count = 0;                  // with multiplicity
+  int euler = 0;                         // χ of the surface with its holes capped
+  int boundaries = 0;
+  int genus = 0;
+};
+
+// Computes the function, its critical points and the genus. Throws ps::Error when the cloud is too small
+// for k, when the function has extra extrema (not fair: the sampling is too irregular for k), or when
+// the counts do not give an orientable surface's Euler characteristic.
+MorseFunction fair_morse_function(const pointcloud::Cloud& cloud, const MorseOptions& options = {});
+
+// Hop-weighted (Euclidean edge length) shortest-path distances over the symmetrized k-neighbour graph
+// from a set of sources.
+std::vector<double> graph_distances(const pointcloud::Cloud& cloud, int k, const std::vector<int>& sources);
+
+}  // namespace ps::param
