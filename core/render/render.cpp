@@ -35,7 +35,8 @@ namespace ps::render {
 
 namespace {
 
-constexpr double kSplatFactor = 1.0;  // splat radius / 4th-neighbour distance (see Scene::splat_radius)
+constexpr double kSplatFactor = 1.0;
+constexpr double kHexagonPixels = 8;  // splat radius on screen from which splats are hexagons  // splat radius / 4th-neighbour distance (see Scene::splat_radius)
 const Rgb kPink = {1.0, 0.41, 0.71};
 const Rgb kBlue = {0.10, 0.25, 0.95};
 
@@ -346,8 +347,80 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
   renderer->SetBackground(o.background[0], o.background[1], o.background[2]);
   // FXAA: one screen-space pass; on llvmpipe 4× multisampling tripled the draw time of 200,000 splats.
   renderer->SetUseFXAA(o.antialias);
+  bool bar = o.colorbar && (field.kind == FieldKind::scalar || field.kind == FieldKind::isolines ||
+                            field.kind == FieldKind::categorical);
+  if (bar) renderer->AddActor2D(scalar_bar(field, o.width, o.height));
+  std::string title = o.title.empty() ? scene.title : o.title;
+  if (!title.empty()) renderer->AddActor2D(title_actor(title, o.height));
+
+  // === Camera
+  vtkCamera* cam = renderer->GetActiveCamera();
+  double px_per_unit = 1;  // image pixels per scene unit at the focal plane
+  Vec3 center = box.center();
+  double aspect = double(o.width) / o.height;
+  // Leave room for the scalar bar on the right and the title on top.
+  double free_w = bar ? 0.80 : 0.95, free_h = title.empty() ? 0.95 : 0.86;
+  if (!o.camera.automatic) {
+    cam->SetPosition(o.camera.position.data());
+    cam->SetFocalPoint(o.camera.focal.data());
+    cam->SetViewUp(o.camera.up.data());
+    renderer->ResetCameraClippingRange();
+    px_per_unit = o.height / (2 * (o.camera.position - o.camera.focal).norm() * std::tan(15.0 * M_PI / 180.0));
+  } else if (domain) {
+    // Parallel projection straight down: equal scales on both axes, so squares in θ stay squares.
+    cam->ParallelProjectionOn();
+    cam->SetFocalPoint(center.x(), center.y(), 0);
+    cam->SetPosition(center.x(), center.y(), diag * 2 + 1);
+    cam->SetViewUp(0, 1, 0);
+    Vec3 s = box.sizes() + Vec3::Constant(2 * mean_radius);  // splats reach a radius beyond the points
+    double half_h = std::max(0.5 * s.y() / free_h, 0.5 * s.x() / (free_w * aspect)) * 1.05;
+    cam->SetParallelScale(std::max(half_h, 1e-9));
+    px_per_unit = o.height / (2 * std::max(half_h, 1e-9));
+    // Shift the view so the data sits in the free region (left of the bar, below the title).
+    double dx = 0.5 * (1 - free_w) * 2 * half_h * aspect, dy = 0.5 * (1 - free_h) * 2 * half_h;
+    cam->SetFocalPoint(center.x() + dx, center.y() + dy, 0);
+    cam->SetPosition(center.x() + dx, center.y() + dy, diag * 2 + 1);
+    renderer->ResetCameraClippingRange();
+  } else {
+    // Oblique view from the front-right, slightly above, z up: shows depth and the top.
+    Vec3 dir = Vec3(0.55, -1.0, 0.55).normalized();
+    double view_angle = 30.0;
+    cam->SetViewAngle(view_angle);
+    double half = std::tan(0.5 * view_angle * M_PI / 180.0);
+    // Screen axes (dir points from the focal point to the camera).
+    Vec3 right = Vec3::UnitZ().cross(dir).normalized();
+    Vec3 true_up = dir.cross(right);
+    // Nearest distance at which every point (and marker) lies inside the free region, 10 % margin: a point
+    // at depth z toward the camera and lateral offset x needs dist >= z + |x| / (tan(half angle) · extent).
+    double dist = 1e-9;
+    auto fit_point = [&](const Vec3& p) {
+      Vec3 d = p - center;
+      double z = d.dot(dir);
+      dist = std::max(dist, z + 1.1 * std::abs(d.dot(right)) / (half * aspect * free_w));
+      dist = std::max(dist, z + 1.1 * std::abs(d.dot(true_up)) / (half * free_h));
+    };
+    for (const auto& p : data.positions) fit_point(p);
+    for (const auto& p : scene.markers.constraints) fit_point(p);
+    // Offset the focal point so the object is centred in the free region (left of the bar, below the title).
+    double view_h = 2 * dist * half;  // world height of the view at the focal plane
+    px_per_unit = o.height / view_h;
+    Vec3 focal = center + right * (0.5 * (1 - free_w) * view_h * aspect) + true_up * (0.5 * (1 - free_h) * view_h);
+    cam->SetFocalPoint(focal.data());
+    Vec3 pos = focal + dir * dist;
+    cam->SetPosition(pos.data());
+    cam->SetViewUp(0, 0, 1);
+    renderer->ResetCameraClippingRange();
+  }
+
+
   Points flat_normals;  // domain: discs face +z
-  auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ());
+  // llvmpipe's time goes into triangles: hexagons (4 triangles) only where a splat is large enough on
+  // screen to show its shape; smaller ones are squares (2 triangles) with the same inscribed circle
+  // (measured, 200,000 splats at 1920×1080: draw 2.0 s with hexagons, 1.1 s with squares, loaded machine).
+  int sides = mean_radius * px_per_unit >= kHexagonPixels ? 6 : 4;
+  if (sides == 4)
+    for (auto& r : radii) r *= std::cos(M_PI / 6) / std::cos(M_PI / 4);
+  auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ(), sides);
   if (domain && field.kind == FieldKind::checkerboard) {
     // In the domain every splat vertex knows its own θ: a 2×2 checker texture with nearest filtering
     // draws the squares' edges exactly, instead of at the resolution of the points.
@@ -385,67 +458,6 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
                                    kPink, false));
   if (!scene.markers.force_points.empty())
     renderer->AddActor(glyph_actor(scene.markers.force_points, &scene.markers.forces, 0.15 * diag, kBlue, true));
-
-  bool bar = o.colorbar && (field.kind == FieldKind::scalar || field.kind == FieldKind::isolines ||
-                            field.kind == FieldKind::categorical);
-  if (bar) renderer->AddActor2D(scalar_bar(field, o.width, o.height));
-  std::string title = o.title.empty() ? scene.title : o.title;
-  if (!title.empty()) renderer->AddActor2D(title_actor(title, o.height));
-
-  // === Camera
-  vtkCamera* cam = renderer->GetActiveCamera();
-  Vec3 center = box.center();
-  double aspect = double(o.width) / o.height;
-  // Leave room for the scalar bar on the right and the title on top.
-  double free_w = bar ? 0.80 : 0.95, free_h = title.empty() ? 0.95 : 0.86;
-  if (!o.camera.automatic) {
-    cam->SetPosition(o.camera.position.data());
-    cam->SetFocalPoint(o.camera.focal.data());
-    cam->SetViewUp(o.camera.up.data());
-    renderer->ResetCameraClippingRange();
-  } else if (domain) {
-    // Parallel projection straight down: equal scales on both axes, so squares in θ stay squares.
-    cam->ParallelProjectionOn();
-    cam->SetFocalPoint(center.x(), center.y(), 0);
-    cam->SetPosition(center.x(), center.y(), diag * 2 + 1);
-    cam->SetViewUp(0, 1, 0);
-    Vec3 s = box.sizes() + Vec3::Constant(2 * mean_radius);  // splats reach a radius beyond the points
-    double half_h = std::max(0.5 * s.y() / free_h, 0.5 * s.x() / (free_w * aspect)) * 1.05;
-    cam->SetParallelScale(std::max(half_h, 1e-9));
-    // Shift the view so the data sits in the free region (left of the bar, below the title).
-    double dx = 0.5 * (1 - free_w) * 2 * half_h * aspect, dy = 0.5 * (1 - free_h) * 2 * half_h;
-    cam->SetFocalPoint(center.x() + dx, center.y() + dy, 0);
-    cam->SetPosition(center.x() + dx, center.y() + dy, diag * 2 + 1);
-    renderer->ResetCameraClippingRange();
-  } else {
-    // Oblique view from the front-right, slightly above, z up: shows depth and the top.
-    Vec3 dir = Vec3(0.55, -1.0, 0.55).normalized();
-    double view_angle = 30.0;
-    cam->SetViewAngle(view_angle);
-    double half = std::tan(0.5 * view_angle * M_PI / 180.0);
-    // Screen axes (dir points from the focal point to the camera).
-    Vec3 right = Vec3::UnitZ().cross(dir).normalized();
-    Vec3 true_up = dir.cross(right);
-    // Nearest distance at which every point (and marker) lies inside the free region, 10 % margin: a point
-    // at depth z toward the camera and lateral offset x needs dist >= z + |x| / (tan(half angle) · extent).
-    double dist = 1e-9;
-    auto fit_point = [&](const Vec3& p) {
-      Vec3 d = p - center;
-      double z = d.dot(dir);
-      dist = std::max(dist, z + 1.1 * std::abs(d.dot(right)) / (half * aspect * free_w));
-      dist = std::max(dist, z + 1.1 * std::abs(d.dot(true_up)) / (half * free_h));
-    };
-    for (const auto& p : data.positions) fit_point(p);
-    for (const auto& p : scene.markers.constraints) fit_point(p);
-    // Offset the focal point so the object is centred in the free region (left of the bar, below the title).
-    double view_h = 2 * dist * half;  // world height of the view at the focal plane
-    Vec3 focal = center + right * (0.5 * (1 - free_w) * view_h * aspect) + true_up * (0.5 * (1 - free_h) * view_h);
-    cam->SetFocalPoint(focal.data());
-    Vec3 pos = focal + dir * dist;
-    cam->SetPosition(pos.data());
-    cam->SetViewUp(0, 0, 1);
-    renderer->ResetCameraClippingRange();
-  }
 
   double t_scene = log::now();
   auto image = GlContext::get().render(o.width, o.height, {renderer.Get()});

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <nanoflann.hpp>
+#include <mutex>
+#include <thread>
 
 #include "core/common/error.h"
 
@@ -27,20 +29,62 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<do
                                                  std::size_t>;
 }  // namespace
 
+namespace {
+
+// FNV-1a over the coordinates' bytes: identifies a point set for the cache below.
+std::uint64_t fingerprint(const Points& points) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& p : points) {
+    const auto* b = reinterpret_cast<const unsigned char*>(p.data());
+    for (std::size_t i = 0; i < sizeof(double) * 3; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  return h;
+}
+
+struct CachedDistances {
+  std::uint64_t hash = 0;
+  std::size_t n = 0;
+  int k = 0;
+  std::vector<double> d;
+};
+
+}  // namespace
+
 std::vector<double> kth_neighbour_distance(const Points& points, int k) {
   const std::size_t n = points.size();
+  if (n < 2) return std::vector<double>(n, 0.0);
+  k = std::max(1, std::min<int>(k, int(n) - 1));
+  // The same points are often drawn several times (views, fields, frames of a static object): the last
+  // result is kept. A deforming shell changes the positions and so the fingerprint.
+  static std::mutex mutex;
+  static CachedDistances cache;
+  std::uint64_t hash = fingerprint(points);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (cache.hash == hash && cache.n == n && cache.k == k) return cache.d;
+  }
   std::vector<double> out(n, 0.0);
-  if (n < 2) return out;
-  const std::size_t kk = std::size_t(std::max(1, std::min<int>(k, int(n) - 1))) + 1;  // + the point itself
+  const std::size_t kk = std::size_t(k) + 1;  // + the point itself
   CloudAdaptor adaptor{points};
   Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
-  std::vector<std::size_t> idx(kk);
-  std::vector<double> d2(kk);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t found = tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
-    out[i] = found ? std::sqrt(d2[found - 1]) : 0.0;
-  }
+  // Queries are independent: split them over the cores (the tree is read-only).
+  auto query = [&](std::size_t from, std::size_t to) {
+    std::vector<std::size_t> idx(kk);
+    std::vector<double> d2(kk);
+    for (std::size_t i = from; i < to; ++i) {
+      std::size_t found = tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
+      out[i] = found ? std::sqrt(d2[found - 1]) : 0.0;
+    }
+  };
+  unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  if (n < 20000) threads = 1;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(query, n * t / threads, n * (t + 1) / threads);
+  query(0, n / threads);
+  for (auto& th : pool) th.join();
+  std::lock_guard<std::mutex> lock(mutex);
+  cache = {hash, n, k, out};
   return out;
 }
 

@@ -13,7 +13,8 @@ class vtkPolyData;
 
 namespace ps::render {
 
-// Distance from each point to its k-th nearest other point (nanoflann kd-tree; coincident points count).
+// Distance from each point to its k-th nearest other point (nanoflann kd-tree, queries on up to 4
+// threads; coincident points count). The last result is cached by a fingerprint of the positions.
 std::vector<double> kth_neighbour_distance(const Points& points, int k);
 
 // Polygons: one regular `sides`-gon (circumradius radii[i]) per point, in the plane normal to normals[i] (or to
