@@ -160,7 +160,7 @@ ColorField resolve_field(const Scene& scene, const std::string& requested, const
     f.values.resize(n);
     for (std::size_t i = 0; i < n; ++i) f.values[i] = t[i][c];
     f.kind = FieldKind::isolines;
-    label = name == "theta1" ? "θ1" : "θ2";
+    label = name;  // VTK's embedded fonts have no Greek letters
   } else if (const io::Array* a = data.find(name)) {
     f.values = array_values(*a, magnitude);
     if (name == "patch") f.kind = FieldKind::categorical;

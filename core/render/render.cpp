@@ -104,6 +104,66 @@ vtkSmartPointer<vtkActor> checker_actor(vtkPolyData* splats, double size) {
   return actor;
 }
 
+// Pulls each splat's corners into the patch rectangle holding its point, so patches end in straight edges
+// instead of a fringe of half splats (a point outside every rectangle is left alone).
+void clamp_to_patches(vtkPolyData* splats, const Points& points, int sides,
+                      const std::vector<Eigen::AlignedBox2d>& rects) {
+  vtkPoints* pts = splats->GetPoints();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Vec2 c = points[i].head<2>();
+    const Eigen::AlignedBox2d* box = nullptr;
+    for (const auto& r : rects)
+      if (r.contains(c)) {
+        box = &r;
+        break;
+      }
+    if (!box) continue;
+    for (int k = 0; k < sides; ++k) {
+      vtkIdType id = vtkIdType(i) * sides + k;
+      double p[3];
+      pts->GetPoint(id, p);
+      p[0] = std::clamp(p[0], box->min().x(), box->max().x());
+      p[1] = std::clamp(p[1], box->min().y(), box->max().y());
+      pts->SetPoint(id, p);
+    }
+  }
+  pts->Modified();
+}
+
+vtkSmartPointer<vtkActor> isoline_actor(vtkPolyData* splats, int component, double lo, double hi, int lines) {
+  double span = hi > lo ? hi - lo : 1.0;
+  auto tc = vtkSmartPointer<vtkFloatArray>::New();
+  tc->SetName("TCoords");
+  tc->SetNumberOfComponents(2);
+  tc->SetNumberOfTuples(splats->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i) {
+    double p[3];
+    splats->GetPoint(i, p);
+    tc->SetTuple2(i, std::clamp((p[component] - lo) / span, 0.0, 1.0), 0.5);
+  }
+  splats->GetPointData()->SetTCoords(tc);
+  const int n = 2048;
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(n, 1, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* px = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int i = 0; i < n; ++i) {
+    double t = (i + 0.5) / n, q = t * std::max(1, lines);
+    bool on_line = std::abs(q - std::round(q)) * n / std::max(1, lines) < 2.0;  // 2 texels either side
+    Rgb c = on_line ? Rgb{0.08, 0.08, 0.10} : scalar_color(t);
+    for (int k = 0; k < 3; ++k) px[3 * i + k] = (unsigned char)std::lround(255 * c[std::size_t(k)]);
+  }
+  auto tex = vtkSmartPointer<vtkTexture>::New();
+  tex->SetInputData(img);
+  tex->InterpolateOff();
+  tex->EdgeClampOn();
+  auto actor = actor_of(splats, false);
+  actor->GetMapper()->ScalarVisibilityOff();
+  actor->GetProperty()->SetColor(1, 1, 1);
+  actor->SetTexture(tex);
+  return actor;
+}
+
 // Polylines (3-D, or the (θ1, θ2) plane lifted to height z when `flat`).
 vtkSmartPointer<vtkActor> lines_actor(const std::vector<std::vector<Vec3>>& lines, const Rgb& color, double width,
                                       bool flat, double z) {
@@ -421,10 +481,14 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
   if (sides == 4)
     for (auto& r : radii) r *= std::cos(M_PI / 6) / std::cos(M_PI / 4);
   auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ(), sides);
+  if (domain && !scene.patch_rects.empty()) clamp_to_patches(splats, data.positions, sides, scene.patch_rects);
   if (domain && field.kind == FieldKind::checkerboard) {
     // In the domain every splat vertex knows its own θ: a 2×2 checker texture with nearest filtering
     // draws the squares' edges exactly, instead of at the resolution of the points.
     renderer->AddActor(checker_actor(splats, field.checker_size));
+  } else if (domain && field.kind == FieldKind::isolines) {
+    // Same for θ1/θ2 isolines: a 1-D texture of the colour map with the lines baked in.
+    renderer->AddActor(isoline_actor(splats, field.name == "theta1" ? 0 : 1, field.min, field.max, o.isolines));
   } else {
     renderer->AddActor(actor_of(splats, !domain));
   }
@@ -441,7 +505,7 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
     if (domain)
       for (auto& p : at) p.z() = 4 * lift;
     auto r = kth_neighbour_distance(at, 1);
-    for (auto& x : r) x = std::max(0.12 * x, 0.6 * mean_radius);
+    for (auto& x : r) x = std::clamp(0.12 * x, 0.5 * mean_radius, 2.0 * mean_radius);
     renderer->AddActor(actor_of(make_splats(at, {}, r, std::vector<Rgb>(at.size(), Rgb{0.05, 0.05, 0.05}), Vec3::UnitZ()),
                                 false));
   }
