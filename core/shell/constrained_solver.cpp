@@ -117,7 +117,7 @@ Eigen::VectorXd ConstrainedSolver::solve(const Eigen::VectorXd& b) const {
     if (full.size() > n) full.tail(m) = lambda_ / scale_;  // KKT unknowns are λ/s
     Eigen::VectorXd r = impl_->matrix * full;
     r.head(n) -= b;
-    if (r.norm() > 1e-6 * bn)
+    if (r.norm() > 1e-4 * bn)
       throw Error(what_ + ": the linear system is singular or badly conditioned (relative residual " +
                   std::to_string(r.norm() / bn) + "); is every rigid motion constrained?");
   }

@@ -64,13 +64,22 @@ void Constraints::fix(const std::vector<ShapeValues>& at, const std::string& com
       if (mask[std::size_t(c)]) add(directional(s, s.N, Vec3::Unit(c)));
 }
 
-void Constraints::clamp(const std::vector<ShapeValues>& at, const std::vector<Vec3>& reference) {
+void Constraints::clamp(const std::vector<ShapeValues>& at, const std::vector<Vec3>& reference,
+                        const std::vector<Vec2>& across) {
   require_points(at, "clamp");
-  for (const auto& s : at) {
+  require(across.size() == at.size(), "clamp: one edge direction per point expected");
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const ShapeValues& s = at[i];
     for (int c = 0; c < 3; ++c) add(directional(s, s.N, Vec3::Unit(c)));
     const Vec3 a3 = reference_normal(s, reference);
-    add(directional(s, s.N1, a3));
-    add(directional(s, s.N2, a3));
+    const Vec2 n = across[i];
+    if (n.norm() > 0) {
+      const Vec2 d = n.normalized();
+      add(directional(s, d[0] * s.N1 + d[1] * s.N2, a3));
+    } else {
+      add(directional(s, s.N1, a3));
+      add(directional(s, s.N2, a3));
+    }
   }
 }
 

@@ -5,7 +5,9 @@
 // dofs of the nodes active there.
 //
 // - fix:      u(θ_p)·e_c = 0 for the listed components.
-// - clamp:    u(θ_p) = 0 and ∂u/∂θ_α · ā3 = 0 for α = 1, 2 (no rotation of the normal about any in-plane axis).
+// - clamp:    u(θ_p) = 0 and ∂u/∂n · ā3 = 0 with n the parameter direction across the edge (no rotation
+//             about the edge). The slope along the edge is not constrained: u = 0 along the edge already
+//             implies it, and collocating it too doubles the conditions on w and locks (docs/shell.md).
 // - symmetry: u(θ_p)·N = 0 and ∂u/∂s · ā3 = 0 with s the surface direction along N (benchmarks.md: a
 //             rotation-free code needs both).
 //
@@ -29,7 +31,9 @@ class Constraints {
  public:
   // `at` are the shape values at the constrained points; `reference` the nodal reference positions X̄_I.
   void fix(const std::vector<ShapeValues>& at, const std::string& components);
-  void clamp(const std::vector<ShapeValues>& at, const std::vector<Vec3>& reference);
+  // `across[i]`: the parameter direction crossing the edge at point i (the rotation about the edge is
+  // fixed: ∂u/∂n · ā3 = 0); a zero vector fixes both slopes (a corner, or an isolated point).
+  void clamp(const std::vector<ShapeValues>& at, const std::vector<Vec3>& reference, const std::vector<Vec2>& across);
   void symmetry(const std::vector<ShapeValues>& at, const std::vector<Vec3>& reference, const Vec3& normal);
 
   int raw_rows() const { return int(rows_.size()); }

@@ -1,0 +1,341 @@
+#include "core/shell/shell.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <map>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/common/progress.h"
+#include "core/io/vtp.h"
+
+namespace ps::shell {
+
+Shell::Shell(const pointcloud::Cloud& cloud, const param::Parameterization& param, const ShellOptions& options)
+    : Shell(discretize(cloud, param, options.discretization), cloud, param, options) {}
+
+Shell::Shell(Discretization discretization, const pointcloud::Cloud& cloud, const param::Parameterization& param,
+             const ShellOptions& options)
+    : options_(options), disc_(std::move(discretization)), points_(cloud.positions()), point_theta_(param.theta),
+      point_patch_(param.patch) {
+  require(point_theta_.size() == points_.size() && point_patch_.size() == points_.size(),
+          "shell: the parameterization does not match the cloud");
+  options_.material.check();
+  require(options_.damping_mass >= 0 && options_.damping_stiffness >= 0, "damping coefficients must be non-negative");
+  require(options_.penalty > 0, "penalty must be positive");
+  require(points_.size() == disc_.cloud_points.size(),
+          "shell: the discretization covers " + std::to_string(disc_.cloud_points.size()) + " points but the cloud has " +
+              std::to_string(points_.size()));
+  require(options_.constraint_spacing >= 0, "constraint_spacing must be non-negative");
+  state_.u = Eigen::VectorXd::Zero(3 * disc_.node_count());
+  state_.v = Eigen::VectorXd::Zero(3 * disc_.node_count());
+}
+
+const Assembler& Shell::assembler() const {
+  if (!assembler_)
+    assembler_ = std::make_unique<Assembler>(mechanics_model(disc_), options_.material,
+                                             options_.nonlinear ? Kinematics::nonlinear : Kinematics::linear);
+  return *assembler_;
+}
+
+ShellInfo Shell::info() const {
+  ShellInfo i;
+  i.nodes = disc_.node_count();
+  i.dofs = 3 * i.nodes;
+  i.cells = int(disc_.tree.leaves().size());
+  i.quadrature_points = int(disc_.quadrature.size());
+  i.constraint_rows = constraints_.raw_rows();
+  i.independent_constraints = reduced_ ? int(reduced_->G.rows()) : 0;
+  double s = 0;
+  for (const auto& q : disc_.quadrature) s += q.shape.size();
+  i.mean_active_nodes = disc_.quadrature.empty() ? 0 : s / double(disc_.quadrature.size());
+  i.discretization_seconds = disc_.seconds;
+  return i;
+}
+
+void Shell::check_point(int p, const char* what) const {
+  require(p >= 0 && std::size_t(p) < points_.size(),
+          std::string(what) + ": point index " + std::to_string(p + 1) + " out of range 1.." + std::to_string(points_.size()));
+}
+
+std::vector<ShapeValues> Shell::shapes_at(const std::vector<int>& points, const char* what) const {
+  require(!points.empty(), std::string(what) + ": the selection is empty");
+  std::vector<ShapeValues> out;
+  out.reserve(points.size());
+  for (int p : points) {
+    check_point(p, what);
+    out.push_back(disc_.cloud_points[std::size_t(p)]);
+  }
+  return out;
+}
+
+std::vector<int> Shell::thin(const std::vector<int>& points, const char* what) const {
+  require(!points.empty(), std::string(what) + ": the selection is empty");
+  if (options_.constraint_spacing <= 0) return points;
+  std::vector<int> kept;
+  std::vector<double> radius;
+  for (int p : points) {
+    check_point(p, what);
+    const ShapeValues& s = disc_.cloud_points[std::size_t(p)];
+    // Local node spacing: the smallest cell among the nodes active at the point.
+    double h = 0;
+    for (int I : s.nodes) {
+      const double c = disc_.nodes[std::size_t(I)].cell_size;
+      h = (h == 0) ? c : std::min(h, c);
+    }
+    const double r = options_.constraint_spacing * h;
+    const Vec2& tp = point_theta_[std::size_t(p)];
+    bool far = true;
+    for (std::size_t k = 0; k < kept.size() && far; ++k) {
+      const int q = kept[k];
+      if (point_patch_[std::size_t(q)] != point_patch_[std::size_t(p)]) continue;
+      far = (point_theta_[std::size_t(q)] - tp).cwiseAbs().maxCoeff() >= std::min(r, radius[k]);
+    }
+    if (far) {
+      kept.push_back(p);
+      radius.push_back(r);
+    }
+  }
+  log::detail(std::string("shell: ") + what + " collocated at " + std::to_string(kept.size()) + " of " +
+              std::to_string(points.size()) + " points");
+  return kept;
+}
+
+double Shell::local_cell(int p) const {
+  double h = 0;
+  for (int I : disc_.cloud_points[std::size_t(p)].nodes) {
+    const double c = disc_.nodes[std::size_t(I)].cell_size;
+    h = (h == 0) ? c : std::min(h, c);
+  }
+  return h;
+}
+
+std::vector<ShapeValues> Shell::condition_shapes(const std::vector<int>& kept, const std::vector<int>& points) const {
+  if (!options_.weak_constraints || options_.constraint_spacing <= 0) return shapes_at(kept, "condition");
+  std::vector<ShapeValues> out;
+  for (int p : kept) {
+    const double r = options_.constraint_spacing * local_cell(p);
+    const Vec2 tp = point_theta_[std::size_t(p)];
+    std::map<int, int> slot;
+    ShapeValues avg;
+    std::vector<double> n, n1, n2;
+    double wsum = 0;
+    for (int q : points) {
+      if (point_patch_[std::size_t(q)] != point_patch_[std::size_t(p)]) continue;
+      const double d = (point_theta_[std::size_t(q)] - tp).norm() / r;
+      if (d >= 1) continue;
+      const double w = 1 - d;
+      wsum += w;
+      const ShapeValues& s = disc_.cloud_points[std::size_t(q)];
+      for (int k = 0; k < s.size(); ++k) {
+        auto [it, fresh] = slot.emplace(s.nodes[std::size_t(k)], int(avg.nodes.size()));
+        if (fresh) {
+          avg.nodes.push_back(s.nodes[std::size_t(k)]);
+          n.push_back(0), n1.push_back(0), n2.push_back(0);
+        }
+        n[std::size_t(it->second)] += w * s.N[k];
+        n1[std::size_t(it->second)] += w * s.N1[k];
+        n2[std::size_t(it->second)] += w * s.N2[k];
+      }
+    }
+    const int m = int(avg.nodes.size());
+    avg.N = Eigen::Map<Eigen::VectorXd>(n.data(), m) / wsum;
+    avg.N1 = Eigen::Map<Eigen::VectorXd>(n1.data(), m) / wsum;
+    avg.N2 = Eigen::Map<Eigen::VectorXd>(n2.data(), m) / wsum;
+    avg.N11 = avg.N12 = avg.N22 = Eigen::VectorXd::Zero(m);
+    out.push_back(std::move(avg));
+  }
+  return out;
+}
+
+void Shell::conditions_changed() {
+  reduced_.reset();
+  static_solver_.reset();
+  dynamics_.reset();
+}
+
+void Shell::fix(const std::vector<int>& points, const std::string& components) {
+  constraints_.fix(condition_shapes(thin(points, "fix"), points), components);
+  conditions_changed();
+}
+
+void Shell::clamp(const std::vector<int>& points) {
+  const std::vector<int> kept = thin(points, "clamp");
+  // The edge direction at each kept point from the principal axis of the nearby selected points in θ
+  // (within three node cells); a round neighbourhood (a corner, a lone point) clamps both slopes.
+  std::vector<Vec2> across;
+  for (int p : kept) {
+    const ShapeValues& sv = disc_.cloud_points[std::size_t(p)];
+    double h = 0;
+    for (int I : sv.nodes) h = (h == 0) ? disc_.nodes[std::size_t(I)].cell_size : std::min(h, disc_.nodes[std::size_t(I)].cell_size);
+    const Vec2 tp = point_theta_[std::size_t(p)];
+    Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+    int count = 0;
+    for (int q : points) {
+      if (point_patch_[std::size_t(q)] != point_patch_[std::size_t(p)]) continue;
+      const Vec2 d = point_theta_[std::size_t(q)] - tp;
+      if (d.cwiseAbs().maxCoeff() > 3 * h) continue;
+      C += d * d.transpose();
+      ++count;
+    }
+    Vec2 n = Vec2::Zero();
+    if (count >= 3) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+      const Eigen::Vector2d ev = es.eigenvalues();
+      if (ev(0) < 0.05 * ev(1)) n = es.eigenvectors().col(0);  // a line of points: across = the minor axis
+    }
+    across.push_back(n);
+  }
+  constraints_.clamp(condition_shapes(kept, points), disc_.reference, across);
+  conditions_changed();
+}
+
+void Shell::symmetry(const std::vector<int>& points, const Vec3& normal) {
+  constraints_.symmetry(condition_shapes(thin(points, "symmetry"), points), disc_.reference, normal);
+  conditions_changed();
+}
+
+void Shell::force(const std::vector<int>& points, VecSchedule total) { loads_.force(shapes_at(points, "force"), std::move(total)); }
+void Shell::pressure(ScalarSchedule p) { loads_.pressure(std::move(p)); }
+void Shell::surface_load(VecSchedule q) { loads_.surface_load(std::move(q)); }
+void Shell::gravity(VecSchedule g) { loads_.gravity(std::move(g)); }
+void Shell::moment(const std::vector<int>& points, VecSchedule total) {
+  loads_.moment(shapes_at(points, "moment"), disc_.reference, std::move(total));
+}
+
+const Constraints::Reduced& Shell::reduced() const {
+  if (!reduced_) reduced_ = constraints_.reduce(3 * disc_.node_count());
+  return *reduced_;
+}
+
+ConstrainedSolver& Shell::static_solver() {
+  if (!static_solver_) {
+    static_solver_ = std::make_unique<ConstrainedSolver>();
+    static_solver_->set_method(options_.constraints, options_.penalty);
+    static_solver_->set_constraints(reduced().G);
+  }
+  return *static_solver_;
+}
+
+Dynamics& Shell::dynamics() {
+  if (!dynamics_) {
+    DynamicsOptions o;
+    o.damping_mass = options_.damping_mass;
+    o.damping_stiffness = options_.damping_stiffness;
+    o.lumped_mass = options_.lumped_mass;
+    dynamics_ = std::make_unique<Dynamics>(assembler(), reduced().G, options_.constraints, options_.penalty, o);
+  }
+  return *dynamics_;
+}
+
+StaticResult Shell::solve_static(const StaticOptions& options) {
+  log::ScopedTimer timer("shell: solve_static", log::Level::normal);
+  const Assembler& as = assembler();
+  StaticResult r = shell::solve_static(as, loads_, static_solver(), state_.u, state_.time, options);
+  // A static state is at rest; a later dynamic run starts from it.
+  state_.v.setZero(as.dofs());
+  state_.has_acceleration = false;
+  timer.set_extra(std::to_string(r.iterations) + " iterations, residual " + std::to_string(r.residual));
+  return r;
+}
+
+ModesResult Shell::modes(int count) {
+  log::ScopedTimer timer("shell: modes", log::Level::normal);
+  return natural_modes(assembler(), reduced().G, options_.constraints, options_.penalty, count, options_.lumped_mass);
+}
+
+StepReport Shell::step(double dt, Integrator integrator) {
+  return dynamics().step(state_, loads_, dt, integrator);
+}
+
+RunReport Shell::run(const RunOptions& o, const std::function<bool(int, double)>& on_frame) {
+  require(o.dt > 0 && std::isfinite(o.dt), "run: dt must be positive");
+  require(o.steps >= 0, "run: steps must be non-negative");
+  log::ScopedTimer timer("shell: run", log::Level::normal);
+  RunReport rep;
+  Dynamics& dyn = dynamics();
+  const int f0 = dyn.factorizations();
+  Progress progress("time steps", std::size_t(o.steps));
+  for (int k = 0; k < o.steps; ++k) {
+    const StepReport s = dyn.step(state_, loads_, o.dt, o.integrator);
+    rep.assembly_seconds += s.assembly_seconds;
+    rep.factor_seconds += s.factor_seconds;
+    rep.solve_seconds += s.solve_seconds;
+    ++rep.steps;
+    progress.update(std::size_t(k + 1));
+    if (on_frame && !on_frame(k + 1, state_.time)) break;
+  }
+  rep.factorizations = dyn.factorizations() - f0;
+  rep.seconds = timer.seconds();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%d steps, %.3g ms/step (assembly %.3g, factor %.3g, solve %.3g ms/step)", rep.steps,
+                1e3 * rep.seconds / std::max(rep.steps, 1), 1e3 * rep.assembly_seconds / std::max(rep.steps, 1),
+                1e3 * rep.factor_seconds / std::max(rep.steps, 1), 1e3 * rep.solve_seconds / std::max(rep.steps, 1));
+  timer.set_extra(buf);
+  return rep;
+}
+
+Vec3 Shell::displacement(int point) const {
+  check_point(point, "displacement");
+  const ShapeValues& s = disc_.cloud_points[std::size_t(point)];
+  Vec3 d = Vec3::Zero();
+  for (int k = 0; k < s.size(); ++k) d += s.N[k] * state_.u.segment<3>(3 * s.nodes[std::size_t(k)]);
+  return d;
+}
+
+Vec3 Shell::position(int point) const { return points_[std::size_t(point)] + displacement(point); }
+
+PointStress Shell::stress(int point) const {
+  check_point(point, "stress");
+  const ShapeValues& s = disc_.cloud_points[std::size_t(point)];
+  const ShapeDerivs d = shape_table(s);
+  Eigen::Matrix3Xd X(3, s.size()), x(3, s.size());
+  for (int k = 0; k < s.size(); ++k) {
+    const int I = s.nodes[std::size_t(k)];
+    X.col(k) = disc_.reference[std::size_t(I)];
+    x.col(k) = X.col(k) + state_.u.segment<3>(3 * I);
+  }
+  const ReferencePoint ref = make_reference(gather_local(d, X), options_.material.nu);
+  return point_stress(options_.material, ref, gather_local(d, x),
+                      options_.nonlinear ? Kinematics::nonlinear : Kinematics::linear);
+}
+
+Energies Shell::energy() const {
+  Energies e;
+  const Assembler& as = assembler();
+  const AssemblyResult r = as.assemble(state_.u, 0);
+  e.membrane = r.membrane;
+  e.bending = r.bending;
+  if (dynamics_) e.kinetic = dynamics_->kinetic_energy(state_);
+  e.external = loads_.work(as, state_.u, state_.time);
+  return e;
+}
+
+io::PointData Shell::point_data() const {
+  io::PointData pd;
+  const std::size_t n = points_.size();
+  Points disp(n), dir(n);
+  std::vector<double> smax(n), mem(3 * n), ben(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    disp[i] = displacement(int(i));
+    const PointStress s = stress(int(i));
+    smax[i] = s.max_principal;
+    dir[i] = s.direction;
+    for (int c = 0; c < 3; ++c) {
+      mem[3 * i + std::size_t(c)] = s.membrane[c];
+      ben[3 * i + std::size_t(c)] = s.bending[c];
+    }
+    pd.positions.push_back(points_[i] + disp[i]);
+  }
+  pd.add_vectors("displacement", disp);
+  pd.add_scalar("max_principal_stress", smax);
+  pd.add_vectors("principal_direction", dir);
+  pd.add("membrane", 3, mem);
+  pd.add("bending", 3, ben);
+  pd.add_vectors("reference", points_);
+  return pd;
+}
+
+void Shell::export_vtp(const std::string& path) const { io::write_vtp(path, point_data()); }
+
+}  // namespace ps::shell

@@ -1,0 +1,143 @@
+#pragma once
+// The Shell: a parameterized point cloud turned into a meshless Kirchhoff–Love shell (paper §4), with its
+// conditions, loads, solvers and results. Mirrors `ps.shell{...}` of lua-api.md; scripting/wrap_shell.cpp
+// is only glue over this class.
+//
+// What is built when (overview.md "skip what a scene doesn't need"): the discretization at construction;
+// the assembler (reference geometry, sparsity pattern) on the first solve; the mass matrix only for
+// dynamics and modes; the constraint reduction once per change of the conditions.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/point_data.h"
+#include "core/shell/assembly.h"
+#include "core/shell/constrained_solver.h"
+#include "core/shell/constraints.h"
+#include "core/shell/discretization.h"
+#include "core/shell/dynamics.h"
+#include "core/shell/loads.h"
+#include "core/shell/modes.h"
+#include "core/shell/static_solver.h"
+#include "core/shell/stress.h"
+
+namespace ps::shell {
+
+struct ShellOptions {
+  Material material;                        // E, nu, thickness, density
+  DiscretizationOptions discretization;     // nodes, spacing, basis, eta, quadrature
+  bool nonlinear = true;                    // geometrically nonlinear Kirchhoff–Love
+  double damping_mass = 0;                  // Rayleigh α_M (damping = {mass =, stiffness =})
+  double damping_stiffness = 0;             // Rayleigh β_K
+  ConstraintMethod constraints = ConstraintMethod::lagrange;
+  double penalty = 1e6;                     // × max diag K, when constraints = penalty
+  bool lumped_mass = false;
+  // Conditions are collocated at selected points no closer than this many node cells (in θ): collocating
+  // at every cloud point of an edge over-constrains the MLS trace space and locks the edge (docs/shell.md).
+  // 0 keeps every point.
+  double constraint_spacing = 1.0;
+  // Average each condition over the selected points around its collocation point (hat weights of radius
+  // constraint_spacing cells) instead of collocating at the point.
+  bool weak_constraints = true;
+};
+
+struct ShellInfo {
+  int nodes = 0, dofs = 0, cells = 0, quadrature_points = 0;
+  int constraint_rows = 0, independent_constraints = 0;
+  double mean_active_nodes = 0;             // per quadrature point
+  double discretization_seconds = 0;
+};
+
+struct Energies {
+  double kinetic = 0, membrane = 0, bending = 0, external = 0;
+};
+
+struct RunOptions {
+  double dt = 0.01;
+  int steps = 100;
+  Integrator integrator = Integrator::backward_euler;
+};
+
+struct RunReport {
+  int steps = 0;
+  double seconds = 0, assembly_seconds = 0, factor_seconds = 0, solve_seconds = 0;
+  int factorizations = 0;
+};
+
+class Shell {
+ public:
+  Shell(const pointcloud::Cloud& cloud, const param::Parameterization& param, const ShellOptions& options);
+  // From a discretization built elsewhere (tests, rebuilds): the cloud and parameterization it came from.
+  Shell(Discretization discretization, const pointcloud::Cloud& cloud, const param::Parameterization& param,
+        const ShellOptions& options);
+
+  const ShellOptions& options() const { return options_; }
+  const Discretization& discretization() const { return disc_; }
+  ShellInfo info() const;
+  std::size_t point_count() const { return points_.size(); }
+
+  // === Conditions (cloud point indices, 0-based)
+  void fix(const std::vector<int>& points, const std::string& components = "xyz");
+  void clamp(const std::vector<int>& points);
+  void symmetry(const std::vector<int>& points, const Vec3& normal);
+
+  // === Loads
+  void force(const std::vector<int>& points, VecSchedule total);
+  void pressure(ScalarSchedule p);
+  void surface_load(VecSchedule q);
+  void gravity(VecSchedule g);
+  void moment(const std::vector<int>& points, VecSchedule total);
+
+  // === Solvers
+  StaticResult solve_static(const StaticOptions& options);
+  ModesResult modes(int count);
+  StepReport step(double dt, Integrator integrator = Integrator::backward_euler);
+  // on_frame(index, time) after every step; returning false stops the run.
+  RunReport run(const RunOptions& options, const std::function<bool(int, double)>& on_frame = {});
+  double time() const { return state_.time; }
+
+  // === Results at cloud points
+  Vec3 displacement(int point) const;
+  Vec3 position(int point) const;
+  PointStress stress(int point) const;
+  Energies energy() const;
+  // Deformed points with arrays displacement (3), max_principal_stress, principal_direction (3),
+  // membrane (3), bending (3), reference (3).
+  io::PointData point_data() const;
+  void export_vtp(const std::string& path) const;
+
+  const Eigen::VectorXd& nodal_displacements() const { return state_.u; }
+  const Assembler& assembler() const;
+  Loads& loads() { return loads_; }
+
+ private:
+  void check_point(int p, const char* what) const;
+  std::vector<ShapeValues> shapes_at(const std::vector<int>& points, const char* what) const;
+  // The points of a selection kept for collocating conditions (constraint_spacing).
+  std::vector<int> thin(const std::vector<int>& points, const char* what) const;
+  // Shape values of the conditions at the kept points: with weak_constraints, each is the hat-weighted
+  // average over the selection around it (a Galerkin multiplier with a hat basis along the edge).
+  std::vector<ShapeValues> condition_shapes(const std::vector<int>& kept, const std::vector<int>& points) const;
+  double local_cell(int point) const;
+  const Constraints::Reduced& reduced() const;
+  ConstrainedSolver& static_solver();
+  Dynamics& dynamics();
+  void conditions_changed();
+
+  ShellOptions options_;
+  Discretization disc_;
+  Points points_;
+  std::vector<Vec2> point_theta_;
+  std::vector<int> point_patch_;
+  mutable std::unique_ptr<Assembler> assembler_;
+  Constraints constraints_;
+  mutable std::optional<Constraints::Reduced> reduced_;
+  Loads loads_;
+  std::unique_ptr<ConstrainedSolver> static_solver_;
+  std::unique_ptr<Dynamics> dynamics_;
+  DynamicState state_;
+};
+
+}  // namespace ps::shell
