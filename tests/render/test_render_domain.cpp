@@ -146,6 +146,31 @@ TEST(RenderDomain, ExtrasAndFieldsRender) {
       EXPECT_NEAR(info.max, r, 0.02);
     }
   }
+  // theta1 isolines in the domain are straight vertical lines, one per level (16 levels: 17 lines, the
+  // outermost on the domain's edges, which the patch outline also covers).
+  o.color = "theta1";
+  o.colorbar = false;
+  s.nodes.clear();
+  s.supports.clear();
+  s.cracks.clear();
+  s.zeros.clear();
+  Image iso = render_image(s, o);
+  write_png(test::out_dir() + "/torus_domain_isolines.png", iso);
+  int line_columns = 0;
+  bool prev = false;
+  for (int x = 0; x < iso.width; ++x) {
+    long dark = test::count_pixels(iso, x, 100, x + 1, 300, [](auto p) { return p[0] < 110 && p[1] < 110 && p[2] < 110; });
+    bool on = dark > 190;  // dark over (almost) the whole height: a vertical line
+    if (on && !prev) ++line_columns;
+    prev = on;
+  }
+  EXPECT_GE(line_columns, 15);
+  EXPECT_LE(line_columns, 17);
+  o.colorbar = true;
+  s = torus_domain_scene(8000);
+  s.cracks.push_back(crack);
+  s.zeros = {Vec3(2, 1, 0)};
+
   // Crack polyline: dark red pixels along its middle segment.
   o.color = "solid";
   o.file = test::out_dir() + "/torus_domain_extras.png";
