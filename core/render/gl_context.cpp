@@ -107,6 +107,14 @@ vtkSmartPointer<vtkImageData> GlContext::render(int width, int height,
   resize(width, height);
   auto* w = impl_->window.Get();
   w->SetSize(width, height);
+  // Detach the renderers however this ends, so that a failure never leaves them in the shared window.
+  struct Detach {
+    vtkGenericOpenGLRenderWindow* w;
+    std::initializer_list<vtkRenderer*> rs;
+    ~Detach() {
+      for (auto* r : rs) w->RemoveRenderer(r);
+    }
+  } detach{w, renderers};
   for (auto* r : renderers) w->AddRenderer(r);
   w->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -117,7 +125,6 @@ vtkSmartPointer<vtkImageData> GlContext::render(int width, int height,
   grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
-  for (auto* r : renderers) w->RemoveRenderer(r);
   return image;
 }
 
