@@ -106,7 +106,7 @@ Image plot_image(const PlotOptions& o) {
     line->SetInputData(table, 0, 1);
     Rgb c = category_color(int(s));
     line->SetColor((unsigned char)(255 * c[0]), (unsigned char)(255 * c[1]), (unsigned char)(255 * c[2]), 255);
-    line->SetWidth(1.0);
+    line->SetWidth(2.5);
     tables.push_back(table);
   }
   struct AxisSpec {
