@@ -20,18 +20,25 @@ std::vector<int> eliminate_samples(const Points& cand, std::size_t fixed, std::s
   const double r2 = 2 * rmax;
   KdTree tree(cand);
   const std::size_t n = cand.size();
-  std::vector<std::vector<std::pair<int, double>>> nbrs(n);
+  // Neighbour lists in compressed rows (one allocation, not one per candidate).
+  std::vector<std::size_t> start(n + 1, 0);
+  std::vector<int> nbr;
+  std::vector<float> wgt;
+  nbr.reserve(n * 16);
+  wgt.reserve(n * 16);
   std::vector<double> weight(n, 0.0);
   Progress progress("sampling", n);
   for (std::size_t i = 0; i < n; ++i) {
     if ((i & 4095) == 0) progress.update(i);
     for (int j : tree.radius(cand[i], r2)) {
       if (std::size_t(j) == i) continue;
-      double d = (cand[std::size_t(j)] - cand[i]).norm();
-      double w = std::pow(1.0 - d / r2, 8.0);
-      nbrs[i].emplace_back(j, w);
+      double t = 1.0 - (cand[std::size_t(j)] - cand[i]).norm() / r2;
+      double t2 = t * t, t4 = t2 * t2, w = t4 * t4;  // (1 - d / 2r)^8, Yuksel's weight with α = 8
+      nbr.push_back(j);
+      wgt.push_back(float(w));
       weight[i] += w;
     }
+    start[i + 1] = nbr.size();
   }
   std::vector<char> alive(n, 1);
   using Entry = std::pair<double, int>;
@@ -44,9 +51,10 @@ std::vector<int> eliminate_samples(const Points& cand, std::size_t fixed, std::s
     if (!alive[std::size_t(i)] || w != weight[std::size_t(i)]) continue;  // stale entry
     alive[std::size_t(i)] = 0;
     --count;
-    for (auto [j, wij] : nbrs[std::size_t(i)]) {
+    for (std::size_t e = start[std::size_t(i)]; e < start[std::size_t(i) + 1]; ++e) {
+      int j = nbr[e];
       if (!alive[std::size_t(j)]) continue;
-      weight[std::size_t(j)] -= wij;
+      weight[std::size_t(j)] -= wgt[e];
       if (std::size_t(j) >= fixed) heap.emplace(weight[std::size_t(j)], j);
     }
   }
