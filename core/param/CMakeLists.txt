@@ -9,6 +9,15 @@ add_library(ps_param STATIC
   chart.cpp
   rectangle_map.cpp
   torus_map.cpp
+  parameterize.cpp
   param_file.cpp
+  boundary_forms.cpp
+  path_cut.cpp
+  morse.cpp
+  critical_points.cpp
+  homology.cpp
+  trace.cpp
+  periods.cpp
+  ../pointcloud/mls_projection.cpp
 )
 target_link_libraries(ps_param PUBLIC ps_pointcloud ps_io pointshell_suitesparse PRIVATE pointshell_warnings)

@@ -13,19 +13,29 @@ namespace ps::param {
 Vec2 lattice_difference(const Vec2& a, const Vec2& b, const std::vector<Vec2>& lattice) {
   Vec2 d = b - a;
   if (lattice.empty()) return d;
-  Vec2 best = d;
-  const int m = lattice.size() > 1 ? 1 : 0;
-  for (int s = -1; s <= 1; ++s)
-    for (int t = -m; t <= m; ++t) {
-      Vec2 c = d + double(s) * lattice[0];
-      if (lattice.size() > 1) c += double(t) * lattice[1];
-      if (c.squaredNorm() < best.squaredNorm()) best = c;
-    }
-  return best;
+  if (lattice.size() <= 2) {
+    Vec2 best = d;
+    const int m = lattice.size() > 1 ? 1 : 0;
+    for (int s = -1; s <= 1; ++s)
+      for (int t = -m; t <= m; ++t) {
+        Vec2 c = d + double(s) * lattice[0];
+        if (lattice.size() > 1) c += double(t) * lattice[1];
+        if (c.squaredNorm() < best.squaredNorm()) best = c;
+      }
+    return best;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const Vec2& v : lattice)
+      for (double s : {-1.0, 1.0})
+        if ((d + s * v).squaredNorm() < d.squaredNorm() * (1 - 1e-12)) d += s * v, changed = true;
+  }
+  return d;
 }
 
 MapQuality map_quality(const pointcloud::Cloud& cloud, const GradientOperator& grad, const std::vector<Vec2>& theta,
-                       const std::vector<Vec2>& lattice, const std::vector<int>& zeros, double exclusion) {
+                       const std::vector<Vec2>& lattice, const std::vector<int>& zeros, double exclusion,
+                       const std::vector<Cut>& slit_cuts, const std::vector<Vec2>& slits) {
   const std::size_t n = cloud.size();
   MapQuality q;
   q.lambda.assign(n, 0);
@@ -38,7 +48,11 @@ MapQuality map_quality(const pointcloud::Cloud& cloud, const GradientOperator& g
   kept.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Matrix2d J =
-        grad.jacobian(int(i), [&](int a, int b) { return lattice_difference(theta[std::size_t(a)], theta[std::size_t(b)], lattice); });
+        grad.jacobian(int(i), [&](int a, int b) {
+          Vec2 d = lattice_difference(theta[std::size_t(a)], theta[std::size_t(b)], lattice);
+          for (std::size_t c = 0; c < slit_cuts.size(); ++c) d -= double(slit_cuts[c].jump(a, b)) * slits[c];
+          return d;
+        });
     Eigen::JacobiSVD<Eigen::Matrix2d> svd(J);
     const double s1 = svd.singularValues()[0], s2 = svd.singularValues()[1];
     q.lambda[i] = s1 * s2 > 0 ? 1.0 / std::sqrt(s1 * s2) : 0;
@@ -61,8 +75,9 @@ void finish_chart(const pointcloud::Cloud& cloud, const GradientOperator& grad, 
   const std::size_t n = cloud.size();
   require(chart.theta.size() == n, "parameterization: the chart has the wrong size");
   // Scale: mean λ = 1 (λ scales as 1/s when θ scales by s).
+  std::vector<Vec2> unwrap = chart.lattice;
   {
-    const MapQuality q0 = map_quality(cloud, grad, chart.theta, chart.lattice, {}, 0);
+    const MapQuality q0 = map_quality(cloud, grad, chart.theta, unwrap, {}, 0, chart.slit_cuts, chart.slits);
     double sum = 0;
     std::size_t cnt = 0;
     for (double l : q0.lambda)
@@ -71,6 +86,8 @@ void finish_chart(const pointcloud::Cloud& cloud, const GradientOperator& grad, 
     const double s = sum / double(cnt);
     for (auto& t : chart.theta) t *= s;
     for (auto& l : chart.lattice) l *= s;
+    for (auto& l : chart.slits) l *= s;
+    for (auto& l : unwrap) l *= s;
     for (auto& p : chart.periods) p[0] *= s, p[1] *= s;
     for (auto& w : chart.omega1) w *= s;
     for (auto& w : chart.omega2) w *= s;
@@ -99,7 +116,8 @@ void finish_chart(const pointcloud::Cloud& cloud, const GradientOperator& grad, 
     for (const auto& t : chart.theta) lo = lo.cwiseMin(t);
     for (auto& t : chart.theta) t -= lo;
   }
-  const MapQuality q = map_quality(cloud, grad, chart.theta, chart.lattice, chart.zeros, 3 * cloud.spacing());
+  const MapQuality q =
+      map_quality(cloud, grad, chart.theta, unwrap, chart.zeros, 3 * cloud.spacing(), chart.slit_cuts, chart.slits);
   out.theta = chart.theta;
   out.lambda = q.lambda;
   out.distortion = q.distortion;

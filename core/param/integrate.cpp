@@ -232,6 +232,54 @@ double dirichlet_energy(const Laplacian& lap, const Eigen::VectorXd& f, const Ed
   return e;
 }
 
+Integral integrate_harmonic(const HarmonicSolver& solver, const GradientOperator& grad, const Points& omega,
+                            const std::vector<Cut>& cuts, const Eigen::VectorXd& weights,
+                            const std::vector<double>& magnitudes) {
+  log::ScopedTimer timer("harmonic conjugate");
+  const Eigen::Index n = solver.laplacian().L.rows(), m = Eigen::Index(cuts.size());
+  require(m > 0, "integrate: no cuts");
+  Eigen::MatrixXd rhs(n, m);
+  for (Eigen::Index c = 0; c < m; ++c) rhs.col(c) = solver.jump_rhs(cuts[std::size_t(c)]);
+  const Eigen::MatrixXd g = solver.solve_many(Eigen::MatrixXd(), rhs);
+  std::vector<Points> dg;
+  for (Eigen::Index c = 0; c < m; ++c) dg.push_back(grad.gradient(g.col(c), &cuts[std::size_t(c)]));
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w = weights.size() ? weights[i] : 1.0;
+    for (Eigen::Index c = 0; c < m; ++c) {
+      b[c] += w * dg[std::size_t(c)][std::size_t(i)].dot(omega[std::size_t(i)]);
+      for (Eigen::Index d = 0; d < m; ++d) A(c, d) += w * dg[std::size_t(c)][std::size_t(i)].dot(dg[std::size_t(d)][std::size_t(i)]);
+    }
+  }
+  Eigen::VectorXd p = A.ldlt().solve(b);
+  require(p.allFinite(), "integrate: the periods are not determined (a cut does not separate its loop)");
+  if (!magnitudes.empty()) {
+    require(magnitudes.size() == cuts.size(), "integrate: one period magnitude per cut");
+    for (Eigen::Index c = 0; c < m; ++c) p[c] = (p[c] >= 0 ? 1 : -1) * std::abs(magnitudes[std::size_t(c)]);
+  }
+  Integral out;
+  out.theta = g * p;
+  out.periods.assign(p.data(), p.data() + m);
+  double r = 0, wsum = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Vec3 v = -omega[std::size_t(i)];
+    for (Eigen::Index c = 0; c < m; ++c) v += p[c] * dg[std::size_t(c)][std::size_t(i)];
+    const double w = weights.size() ? weights[i] : 1.0;
+    r += w * v.squaredNorm();
+    wsum += w;
+  }
+  out.rms_residual = std::sqrt(r / wsum);
+  return out;
+}
+
+double discrete_flux(const Laplacian& lap, const Eigen::VectorXd& f, const std::vector<int>& loop) {
+  double s = 0;
+  for (int i : loop)
+    for (SpMat::InnerIterator it(lap.L, i); it; ++it) s += it.value() * f[it.row()];  // L symmetric: column i = row i
+  return s;
+}
+
 double loop_integral(const std::vector<int>& loop, const Points& x, const Points& omega) {
   double s = 0;
   for (std::size_t a = 0; a < loop.size(); ++a) {

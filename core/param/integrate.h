@@ -21,6 +21,7 @@
 #include "core/common/types.h"
 #include "core/param/cut.h"
 #include "core/param/harmonic.h"
+#include "core/param/operators.h"
 
 namespace ps::param {
 
@@ -57,6 +58,23 @@ Integral integrate_least_squares(const HarmonicSolver& solver, const Points& x, 
 // robust Laplacian this is ∫|∇f|² dA. On the torus, the energy of the unit-period function is τ (math-notes §1).
 double dirichlet_energy(const Laplacian& lap, const Eigen::VectorXd& f, const EdgeJumps* jumps = nullptr,
                         double period = 1);
+
+// The harmonic conjugate on a surface whose boundaries carry Neumann conditions (genus 0 with b ≥ 2): θ is
+// the combination Σ p_c g_c of the periodic harmonic functions g_c (jump 1 across cut c, eq. 1, one
+// factorization for all) whose gradient best fits ω in the least-squares sense over the points (weights,
+// e.g. the mass). The shape of θ then comes from the Laplacian alone; only the b - 1 periods are fitted.
+// Far more accurate than integrating a noisy ω near small boundary loops (docs/param.md).
+// magnitudes (optional): |p_c| known by other means (the discrete flux Σ_{i∈loop} (L θ1)_i of the conjugate
+// function through the loop the cut starts from, exact for the cotan operator); then only the signs are fitted.
+// Measured on a plate with two holes: the fitted periods come out 3 % low (ω is least accurate next to the
+// boundary loops, where it is largest), the fluxes are right (distortion p95 1.10 → see docs/param.md).
+Integral integrate_harmonic(const HarmonicSolver& solver, const GradientOperator& grad, const Points& omega,
+                            const std::vector<Cut>& cuts, const Eigen::VectorXd& weights,
+                            const std::vector<double>& magnitudes = {});
+
+// Flux Σ_{i ∈ loop} (L f)_i of a function with Dirichlet values on the loop: ∮ ∂f/∂n ds for the cotan
+// operator, i.e. the period of the conjugate function around the loop.
+double discrete_flux(const Laplacian& lap, const Eigen::VectorXd& f, const std::vector<int>& loop);
 
 // ∮ ω · dx along a closed ordered loop of points (midpoint rule).
 double loop_integral(const std::vector<int>& loop, const Points& x, const Points& omega);

@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/param/integrate.h"
+#include "core/param/path_cut.h"
 
 namespace ps::param {
 
@@ -162,24 +163,26 @@ Chart annulus_to_rectangle(const pointcloud::Cloud& cloud, const Laplacian& lap,
   c.omega1 = grad.gradient(f);
   c.omega2 = hodge_star(cloud.normals(), c.omega1);
   const Points& x = cloud.positions();
-  // θ2: a spanning-tree integral first (the paper's path sum); its disagreements by ±P mark the cut.
+  // θ2: cut the annulus from loop1 to loop0 along a shortest path; one unknown period (least squares). The
+  // paper's spanning-tree path sum is kept as the alternative: wrapped modulo its period it is a map too.
   HarmonicSolver pinned(lap, {}, options);
-  const int root = loop0.front();
-  const Eigen::VectorXd tree = integrate_tree(lap, x, c.omega2, root);
-  const double P0 = loop_integral(loop0, x, c.omega2);
-  require(std::abs(P0) > 0, "parameterization: zero period around the boundary; the boundary loops are not separate");
-  const std::vector<EdgeJumps> J = jumps_from_tree(lap, x, c.omega2, tree, {P0});
   Eigen::VectorXd theta2;
-  double P = P0;
+  double P = loop_integral(loop0, x, c.omega2);
   if (integration == "tree") {
-    theta2 = tree;
+    theta2 = integrate_tree(lap, x, c.omega2, loop0.front());
   } else {
-    const Integral I = integrate_least_squares(pinned, x, c.omega2, J);
+    const double band = stencil_band(cloud, std::max(lap.k, grad.k()));
+    const Cut cut = cut_along_path(cloud, shortest_path(cloud, 8, loop1, loop0), band);
+    std::vector<double> flux;
+    if (lap.kind == "robust") flux.push_back(discrete_flux(lap, f, loop1));
+    const Integral I = integrate_harmonic(pinned, grad, c.omega2, {cut},
+                                          lap.kind == "robust" ? lap.mass : Eigen::VectorXd::Ones(lap.L.rows()), flux);
     theta2 = I.theta;
+    log::detail("annulus: period of *ω around the tube " + std::to_string(I.periods[0]) + " (boundary loop sum " +
+                std::to_string(P) + "), least-squares residual " + std::to_string(I.rms_residual));
     P = I.periods[0];
-    log::detail("annulus: period of *ω around the tube " + std::to_string(P) + " (boundary loop sum " +
-                std::to_string(P0) + "), least-squares residual " + std::to_string(I.rms_residual));
   }
+  require(std::abs(P) > 0, "parameterization: zero period around the boundary; the boundary loops are not separate");
   c.theta.resize(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) c.theta[i] = at(f, theta2, i);
   c.lattice = {Vec2(0, std::abs(P))};

@@ -1,0 +1,174 @@
+#include "core/param/boundary_forms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/param/critical_points.h"
+#include "core/param/integrate.h"
+#include "core/param/path_cut.h"
+
+namespace ps::param {
+
+namespace {
+double uniformity(const std::vector<Points>& basis, const Eigen::VectorXd& w, const std::vector<double>& c,
+                  const std::vector<std::size_t>& sample) {
+  std::vector<std::pair<double, double>> v;  // (log |ω|², weight)
+  v.reserve(sample.size());
+  for (std::size_t i : sample) {
+    Vec3 g = Vec3::Zero();
+    for (std::size_t k = 0; k < basis.size(); ++k) g += c[k] * basis[k][i];
+    v.emplace_back(std::log(g.squaredNorm() + 1e-300), w[Eigen::Index(i)]);
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t skip = v.size() / 50;
+  double sw = 0, m = 0, m2 = 0;
+  for (std::size_t a = skip; a < v.size(); ++a) sw += v[a].second, m += v[a].second * v[a].first;
+  m /= sw;
+  for (std::size_t a = skip; a < v.size(); ++a) m2 += v[a].second * (v[a].first - m) * (v[a].first - m);
+  return m2 / sw;
+}
+}  // namespace
+
+std::vector<double> most_uniform_combination(const std::vector<Points>& basis, const Eigen::VectorXd& weights) {
+  const std::size_t d = basis.size();
+  require(d >= 1, "combination: no basis forms");
+  if (d == 1) return {1.0};
+  const std::size_t n = basis[0].size();
+  std::vector<std::size_t> sample;
+  const std::size_t stride = std::max<std::size_t>(1, n / 4000);
+  for (std::size_t i = 0; i < n; i += stride) sample.push_back(i);
+  auto score = [&](const std::vector<double>& c) { return uniformity(basis, weights, c, sample); };
+  if (d == 2) {
+    auto at = [&](double a) { return score({std::cos(a), std::sin(a)}); };
+    const int steps = 90;
+    int best = 0;
+    double best_v = at(0);
+    for (int s = 1; s < steps; ++s) {
+      const double v = at(M_PI * s / steps);
+      if (v < best_v) best_v = v, best = s;
+    }
+    double lo = M_PI * (best - 1) / steps, hi = M_PI * (best + 1) / steps;
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    for (int it = 0; it < 30; ++it) {
+      const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+      if (at(a) < at(b)) hi = b; else lo = a;
+    }
+    const double a = 0.5 * (lo + hi);
+    return {std::cos(a), std::sin(a)};
+  }
+  std::mt19937 rng(7);
+  std::normal_distribution<double> N;
+  auto unit = [&](std::vector<double> c) {
+    double s = 0;
+    for (double x : c) s += x * x;
+    for (double& x : c) x /= std::sqrt(s);
+    return c;
+  };
+  std::vector<double> best(d, 0.0);
+  best[0] = 1;
+  double best_v = score(best);
+  for (int t = 0; t < 300; ++t) {
+    std::vector<double> c(d);
+    for (double& x : c) x = N(rng);
+    c = unit(c);
+    const double v = score(c);
+    if (v < best_v) best_v = v, best = c;
+  }
+  for (double step = 0.2; step > 1e-3; step *= 0.5)
+    for (int t = 0; t < 40; ++t) {
+      std::vector<double> c = best;
+      for (double& x : c) x += step * N(rng);
+      c = unit(c);
+      const double v = score(c);
+      if (v < best_v) best_v = v, best = c;
+    }
+  return best;
+}
+
+FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
+                              const std::vector<std::vector<int>>& loops, const std::vector<double>& combine,
+                              const HarmonicOptions& options, const std::string& integration) {
+  log::ScopedTimer timer("boundary forms");
+  const std::size_t b = loops.size(), n = cloud.size();
+  require(b >= 2, "boundary forms: need at least 2 boundary loops");
+  require(combine.empty() || combine.size() == b - 1,
+          "parameterize: combine needs " + std::to_string(b - 1) + " coefficients (one per boundary form), got " +
+              std::to_string(combine.size()));
+  // === b - 1 Dirichlet problems on one fixed set (all loops): one factorization.
+  std::vector<int> fixed;
+  std::vector<std::size_t> owner;
+  for (std::size_t l = 0; l < b; ++l)
+    for (int i : loops[l]) fixed.push_back(i), owner.push_back(l);
+  HarmonicSolver dirichlet(lap, fixed, options);
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(Eigen::Index(fixed.size()), Eigen::Index(b - 1));
+  for (std::size_t a = 0; a < fixed.size(); ++a)
+    if (owner[a] > 0) values(Eigen::Index(a), Eigen::Index(owner[a] - 1)) = 1;
+  const Eigen::MatrixXd f = dirichlet.solve_many(values, Eigen::MatrixXd());
+  FormsChart out;
+  for (std::size_t k = 0; k + 1 < b; ++k) out.basis.push_back(grad.gradient(f.col(Eigen::Index(k))));
+  out.combination = combine.empty() ? most_uniform_combination(out.basis, lap.kind == "robust" ? lap.mass : Eigen::VectorXd::Ones(Eigen::Index(n)))
+                                    : combine;
+  double norm = 0;
+  for (double c : out.combination) norm += std::abs(c);
+  require(norm > 0, "parameterize: combine coefficients are all zero");
+  // === ω1, θ1 (exact), ω2 = *ω1 and its periods around the loops.
+  Chart& ch = out.chart;
+  ch.kind = "disk";
+  ch.omega1.assign(n, Vec3::Zero());
+  Eigen::VectorXd theta1 = Eigen::VectorXd::Zero(Eigen::Index(n));
+  for (std::size_t k = 0; k + 1 < b; ++k) {
+    theta1 += out.combination[k] * f.col(Eigen::Index(k));
+    for (std::size_t i = 0; i < n; ++i) ch.omega1[i] += out.combination[k] * out.basis[k][i];
+  }
+  ch.omega2 = hodge_star(cloud.normals(), ch.omega1);
+  const Points& x = cloud.positions();
+  // θ2: cut from every loop l ≥ 1 to loop 0; one unknown period per cut.
+  const double band = stencil_band(cloud, std::max(lap.k, grad.k()));
+  for (std::size_t l = 1; l < b; ++l) {
+    out.slit_cuts.push_back(cut_along_path(cloud, shortest_path(cloud, 8, loops[l], loops[0]), band));
+  }
+  Eigen::VectorXd theta2;
+  std::vector<double> P;
+  if (integration == "tree") {
+    // The paper's path sum; its disagreements across the cuts estimate the periods (for the slits).
+    theta2 = integrate_tree(lap, x, ch.omega2, loops[0].front());
+    for (std::size_t l = 1; l < b; ++l) P.push_back(loop_integral(loops[l], x, ch.omega2));
+  } else {
+    HarmonicSolver pinned(lap, {}, options);
+    std::vector<double> flux;
+    if (lap.kind == "robust")
+      for (std::size_t l = 1; l < b; ++l) flux.push_back(discrete_flux(lap, theta1, loops[l]));
+    const Integral I = integrate_harmonic(pinned, grad, ch.omega2, out.slit_cuts,
+                                          lap.kind == "robust" ? lap.mass : Eigen::VectorXd::Ones(Eigen::Index(n)), flux);
+    theta2 = I.theta;
+    P = I.periods;
+  }
+  ch.theta.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ch.theta[i] = Vec2(theta1[Eigen::Index(i)], theta2[Eigen::Index(i)]);
+  for (std::size_t l = 0; l + 1 < b; ++l) {
+    ch.periods.push_back({0.0, P[l]});
+    out.slits.push_back(Vec2(0, P[l]));
+  }
+  // === Zeros: saddles of θ1 by index, away from the boundaries (whose rings are cut).
+  std::vector<char> excluded(n, 0), singular(n, 0);
+  IndexOptions io;
+  const double exclusion = (io.ring_inner + io.ring_width + 1) * cloud.spacing();
+  for (int i : fixed) {
+    singular[std::size_t(i)] = 1;
+    for (int q : cloud.tree().radius(cloud.position(std::size_t(i)), exclusion)) excluded[std::size_t(q)] = 1;
+  }
+  const auto changes = sign_changes(cloud, io.k, [&](int p, int q) { return theta1[q] - theta1[p]; });
+  for (const auto& c : find_indexed_points(cloud, ch.omega1, changes, excluded, singular, io))
+    if (c.index < 0 && !c.touches_singular)
+      for (int m = 0; m < -c.index; ++m) ch.zeros.push_back(c.point);
+  if (ch.zeros.size() != b - 2)
+    log::warn("boundary forms: found " + std::to_string(ch.zeros.size()) + " zeros of the combined form, expected " +
+              std::to_string(b - 2) + " (2g - 2 + b); a zero next to a boundary is not detected");
+  return out;
+}
+
+}  // namespace ps::param

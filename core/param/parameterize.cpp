@@ -1,0 +1,153 @@
+#include "core/param/parameterize.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/param/boundary_forms.h"
+#include "core/param/chart.h"
+#include "core/param/laplacian.h"
+#include "core/param/homology.h"
+#include "core/param/morse.h"
+#include "core/param/operators.h"
+#include "core/param/rectangle_map.h"
+#include "core/param/torus_map.h"
+
+namespace ps::param {
+
+namespace {
+struct Stages {
+  Parameterization& p;
+  double start = log::now(), last = log::now();
+  void mark(const std::string& name) {
+    const double t = log::now();
+    p.stage_seconds.emplace_back(name, t - last);
+    last = t;
+  }
+};
+}  // namespace
+
+Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions& o) {
+  log::ScopedTimer timer("parameterize", log::Level::normal);
+  Parameterization p;
+  Stages stages{p};
+  const std::size_t n = cloud.size();
+  require(o.laplacian == "robust" || o.laplacian == "umbrella",
+          "invalid laplacian '" + o.laplacian + "', expected one of: robust, umbrella");
+  require(o.integration == "least_squares" || o.integration == "tree",
+          "invalid integration '" + o.integration + "', expected one of: least_squares, tree");
+  require(o.k >= 6 && o.k <= 100, "parameterize: k must be in [6, 100] (got " + std::to_string(o.k) + ")");
+  require(n >= std::size_t(10 * o.k),
+          "parameterize: the cloud has " + std::to_string(n) + " points, too sparse for k = " + std::to_string(o.k) +
+              " neighbours (need at least " + std::to_string(10 * o.k) + "); use a denser cloud or a smaller k");
+  p.laplacian = o.laplacian;
+  p.k = o.k;
+  p.fingerprint = cloud.fingerprint();
+
+  // === 1. Operators
+  cloud.normals();
+  cloud.frames();
+  stages.mark("normals");
+  const Laplacian lap = make_laplacian(cloud, o.laplacian, o.k);
+  int pieces = 0;
+  components(lap.L, &pieces);
+  require(pieces == 1, "parameterize: with k = " + std::to_string(o.k) + " neighbours the cloud falls apart into " +
+                           std::to_string(pieces) + " pieces; raise k or parameterize each piece separately");
+  stages.mark("laplacian");
+  const GradientOperator grad(cloud, o.gradient_k);
+  stages.mark("gradient");
+
+  // === 2. Topology
+  const auto& loops = cloud.boundaries().loops;
+  p.boundaries = int(loops.size());
+  std::vector<Cut> cuts = o.cuts;
+  if (!cuts.empty()) {
+    require(cuts.size() % 2 == 0, "parameterize: cuts come in pairs (a_k, b_k); got " + std::to_string(cuts.size()));
+    for (const Cut& c : cuts)
+      require(c.side.size() == n, "parameterize: a cut labels " + std::to_string(c.side.size()) + " points, the cloud has " +
+                                      std::to_string(n));
+    p.genus = int(cuts.size() / 2);
+  } else if (loops.empty()) {
+    // Closed surface: genus and homology loops from the fair Morse function (param-topology).
+    HomologyOptions h;
+    h.operator_k = std::max(o.k, o.gradient_k);
+    HomologyBasis hb = homology_basis(cloud, lap, grad, h);
+    p.genus = hb.genus;
+    cuts = std::move(hb.cuts);
+  } else if (o.genus == 0) {
+    p.genus = 0;  // given by the user (see ParamOptions::genus)
+  } else {
+    // With boundaries the genus still has to be found (a torus with a hole is not a disk).
+    require(o.genus < 0, "parameterize: genus = " + std::to_string(o.genus) +
+                             " cannot be given for a cloud with boundaries (only 0, or leave it out to detect it)");
+    try {
+      p.genus = fair_morse_function(cloud).genus;
+    } catch (const Error& e) {
+      throw Error(std::string(e.what()) + ". If the surface is known to be genus 0, pass genus = 0 to skip the detection");
+    }
+  }
+  stages.mark("topology");
+  p.forms = 2 * p.genus + std::max(p.boundaries - 1, 0);  // paper §3.1: 2g + (b - 1); 2g when closed
+  log::detail("parameterize: genus " + std::to_string(p.genus) + ", " + std::to_string(p.boundaries) + " boundaries, " +
+              std::to_string(p.forms) + " forms");
+
+  // === 3-4. Forms, combination, integration, domain
+  Chart chart;
+  if (p.genus == 0 && p.boundaries == 1) {
+    require(o.combine.empty(), "parameterize: combine does not apply to a disk (one boundary: no holomorphic basis)");
+    chart = disk_to_rectangle(cloud, lap, grad, loops[0], o.corners, o.solver);
+    p.combination = {};
+    p.basis = {chart.omega1};
+  } else if (p.genus == 0 && p.boundaries == 2) {
+    require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
+    require(o.combine.empty() || o.combine.size() == 1, "parameterize: combine needs 1 coefficient on an annulus");
+    chart = annulus_to_rectangle(cloud, lap, grad, loops[0], loops[1], o.solver, o.integration);
+    p.basis = {chart.omega1};
+    p.combination = {1.0};
+  } else if (p.genus == 1 && p.boundaries == 0) {
+    require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
+    require(cuts.size() == 2, "parameterize: a genus-1 cloud needs two homology cuts (from the Morse function)");
+    TorusChart t = torus_to_parallelogram(cloud, lap, grad, cuts[0], cuts[1], o.combine, o.solver);
+    chart = std::move(t.chart);
+    p.basis = std::move(t.basis);
+    p.combination = t.combination;
+  } else if (p.genus == 0 && p.boundaries >= 3) {
+    require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
+    FormsChart fc = boundary_forms_map(cloud, lap, grad, loops, o.combine, o.solver, o.integration);
+    chart = std::move(fc.chart);
+    chart.slits = fc.slits;
+    chart.slit_cuts = std::move(fc.slit_cuts);
+    p.basis = std::move(fc.basis);
+    p.combination = fc.combination;
+  } else if (p.genus == 0 && p.boundaries == 0) {
+    throw Error("parameterize: the cloud is a closed genus-0 surface (a sphere): it has no holomorphic 1-form. "
+                "Open it with c:cut_hole (one hole maps to a rectangle, two to a periodic rectangle)");
+  } else {
+    throw Error("parameterize: found genus " + std::to_string(p.genus) + " with " + std::to_string(p.boundaries) +
+                " boundaries; this build maps disks (1 boundary), annuli/cylinders (2) and closed tori. "
+                "Open the surface (c:cut_hole) to reduce it to one of those");
+  }
+  stages.mark("forms and integration");
+
+  // === 5. Measure, normalize, wrap
+  finish_chart(cloud, grad, std::move(chart), p);
+  stages.mark("conformal factor and distortion");
+  p.seconds = log::now() - stages.start;
+  timer.set_extra(std::to_string(n) + " points, genus " + std::to_string(p.genus) + ", " +
+                  std::to_string(p.boundaries) + " boundaries, distortion mean " + std::to_string(p.distortion_mean));
+  return p;
+}
+
+std::array<double, 2> torus_modulus(const Parameterization& p) {
+  require(p.genus == 1 && p.boundaries == 0 && p.periods.size() == 2, "torus_modulus: not a genus-1 parameterization");
+  std::complex<double> a(p.periods[0][0], p.periods[0][1]), b(p.periods[1][0], p.periods[1][1]);
+  if (std::abs(a) < std::abs(b)) std::swap(a, b);
+  std::complex<double> t = b / a;
+  if (t.imag() < 0) t = -t;
+  return {t.real(), t.imag()};
+}
+
+}  // namespace ps::param

@@ -1,0 +1,207 @@
+// Lua glue for the parameterization (lua-api.md "Parameterization"): ps.parameterize, ps.load_param and
+// the Param methods. Indices are 1-based here and 0-based in the core.
+#include <memory>
+#include <string>
+
+#include "core/param/param_file.h"
+#include "core/param/parameterize.h"
+#include "scripting/lua_runtime.h"
+#include "scripting/module.h"
+#include "scripting/param_object.h"
+
+namespace ps::lua {
+
+namespace {
+using pointcloud::Cloud;
+constexpr const char* kCloud = "Cloud";
+
+ParamObject& self(lua_State* L) { return check_object<ParamObject>(L, 1, kParamType, "self (use ':' to call methods)"); }
+
+void push_param(lua_State* L, std::shared_ptr<Cloud> cloud, param::Parameterization p) {
+  auto obj = std::make_shared<ParamObject>();
+  obj->cloud = std::move(cloud);
+  obj->param = std::make_shared<const param::Parameterization>(std::move(p));
+  push_object(L, obj, kParamType);
+}
+
+std::vector<double> number_list(lua_State* L, int idx, const char* what) {
+  idx = lua_absindex(L, idx);
+  if (lua_type(L, idx) != LUA_TTABLE) throw ArgError(std::string(what) + " must be a list of numbers");
+  std::vector<double> out;
+  const std::size_t n = lua_rawlen(L, idx);
+  for (std::size_t i = 1; i <= n; ++i) {
+    lua_rawgeti(L, idx, lua_Integer(i));
+    int ok = 0;
+    const double v = lua_tonumberx(L, -1, &ok);
+    lua_pop(L, 1);
+    if (!ok) throw ArgError(std::string(what) + "[" + std::to_string(i) + "] must be a number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+int l_parameterize(lua_State* L) {
+  return guarded(L, "ps.parameterize", [&] {
+    check_max_args(L, 2);
+    auto cloud = check_shared<Cloud>(L, 1, kCloud, "c");
+    Options o(L, 2, {"laplacian", "k", "corners", "combine", "gradient_k", "integration", "solver", "genus"});
+    param::ParamOptions po;
+    po.laplacian = o.choice("laplacian", po.laplacian, {"robust", "umbrella"});
+    po.k = int(o.integer("k", po.k));
+    po.gradient_k = int(o.integer("gradient_k", po.gradient_k));
+    po.integration = o.choice("integration", po.integration, {"least_squares", "tree"});
+    po.solver.solver = o.choice("solver", po.solver.solver, {"cholmod", "bicgstab"});
+    po.genus = int(o.integer("genus", po.genus));
+    if (o.push("corners") != LUA_TNIL) po.corners = check_index_list(L, -1, cloud->size(), "corners");
+    lua_pop(L, 1);
+    if (o.push("combine") != LUA_TNIL) po.combine = number_list(L, -1, "combine");
+    lua_pop(L, 1);
+    push_param(L, cloud, param::parameterize(*cloud, po));
+    return 1;
+  });
+}
+
+int l_load_param(lua_State* L) {
+  return guarded(L, "ps.load_param", [&] {
+    check_max_args(L, 2);
+    const std::string path = check_string(L, 1, "path");
+    auto cloud = check_shared<Cloud>(L, 2, kCloud, "c");
+    push_param(L, cloud, param::load_param(path, *cloud));
+    return 1;
+  });
+}
+
+int p_info(lua_State* L) {
+  return guarded(L, "Param:info", [&] {
+    check_max_args(L, 1);
+    const auto& p = *self(L).param;
+    lua_newtable(L);
+    set_field(L, "genus", double(p.genus));
+    set_field(L, "boundaries", double(p.boundaries));
+    set_field(L, "forms", double(p.forms));
+    set_field(L, "zeros", double(p.zeros.size()));
+    set_field(L, "patches", double(p.patches.size()));
+    set_field(L, "seams", double(p.seams.size()));
+    set_field(L, "seconds", p.seconds);
+    set_field(L, "points", double(p.theta.size()));
+    set_field(L, "laplacian", p.laplacian);
+    set_field(L, "k", double(p.k));
+    if (p.genus == 1 && p.boundaries == 0 && p.periods.size() == 2) {
+      const auto t = param::torus_modulus(p);
+      lua_createtable(L, 2, 0);
+      lua_pushnumber(L, t[0]);
+      lua_rawseti(L, -2, 1);
+      lua_pushnumber(L, t[1]);
+      lua_rawseti(L, -2, 2);
+      lua_setfield(L, -2, "modulus");
+    }
+    lua_newtable(L);
+    for (const auto& [name, t] : p.stage_seconds) set_field(L, name.c_str(), t);
+    lua_setfield(L, -2, "stages");
+    return 1;
+  });
+}
+
+int p_theta(lua_State* L) {
+  return guarded(L, "Param:theta", [&] {
+    check_max_args(L, 2);
+    const auto& p = *self(L).param;
+    const int i = check_index(L, 2, p.theta.size(), "i");
+    lua_pushnumber(L, p.theta[std::size_t(i)].x());
+    lua_pushnumber(L, p.theta[std::size_t(i)].y());
+    lua_pushinteger(L, p.patch[std::size_t(i)] + 1);
+    return 3;
+  });
+}
+
+int p_conformal_factor(lua_State* L) {
+  return guarded(L, "Param:conformal_factor", [&] {
+    check_max_args(L, 2);
+    const auto& p = *self(L).param;
+    const int i = check_index(L, 2, p.lambda.size(), "i");
+    lua_pushnumber(L, p.lambda[std::size_t(i)]);
+    return 1;
+  });
+}
+
+int p_zeros(lua_State* L) {
+  return guarded(L, "Param:zeros", [&] {
+    check_max_args(L, 1);
+    push_index_list(L, self(L).param->zeros);
+    return 1;
+  });
+}
+
+int p_periods(lua_State* L) {
+  return guarded(L, "Param:periods", [&] {
+    check_max_args(L, 1);
+    const auto& p = *self(L).param;
+    lua_createtable(L, int(p.periods.size()), 0);
+    for (std::size_t a = 0; a < p.periods.size(); ++a) {
+      lua_createtable(L, 2, 0);
+      lua_pushnumber(L, p.periods[a][0]);
+      lua_rawseti(L, -2, 1);
+      lua_pushnumber(L, p.periods[a][1]);
+      lua_rawseti(L, -2, 2);
+      lua_rawseti(L, -2, lua_Integer(a + 1));
+    }
+    return 1;
+  });
+}
+
+int p_distortion(lua_State* L) {
+  return guarded(L, "Param:distortion", [&] {
+    check_max_args(L, 1);
+    const auto& p = *self(L).param;
+    lua_newtable(L);
+    set_field(L, "mean", p.distortion_mean);
+    set_field(L, "p95", p.distortion_p95);
+    set_field(L, "max", p.distortion_max);
+    return 1;
+  });
+}
+
+int p_save(lua_State* L) {
+  return guarded(L, "Param:save", [&] {
+    check_max_args(L, 2);
+    const auto& obj = self(L);
+    param::save_param(check_string(L, 2, "path"), *obj.param);
+    return 0;
+  });
+}
+
+int p_export(lua_State* L) {
+  return guarded(L, "Param:export", [&] {
+    check_max_args(L, 2);
+    const auto& obj = self(L);
+    param::export_param(check_string(L, 2, "path"), *obj.cloud, *obj.param);
+    return 0;
+  });
+}
+
+int p_cloud(lua_State* L) {
+  return guarded(L, "Param:cloud", [&] {
+    check_max_args(L, 1);
+    push_object(L, self(L).cloud, kCloud);
+    return 1;
+  });
+}
+}  // namespace
+
+void open_param(lua_State* L) {
+  static const luaL_Reg methods[] = {{"info", p_info},
+                                     {"theta", p_theta},
+                                     {"conformal_factor", p_conformal_factor},
+                                     {"zeros", p_zeros},
+                                     {"periods", p_periods},
+                                     {"distortion", p_distortion},
+                                     {"save", p_save},
+                                     {"export", p_export},
+                                     {"cloud", p_cloud},
+                                     {nullptr, nullptr}};
+  register_type<ParamObject>(L, kParamType, methods);
+  static const luaL_Reg fns[] = {{"parameterize", l_parameterize}, {"load_param", l_load_param}, {nullptr, nullptr}};
+  register_functions(L, nullptr, fns);
+}
+
+}  // namespace ps::lua
