@@ -72,16 +72,82 @@ vtkSmartPointer<vtkActor> actor_of(vtkPolyData* poly, bool shaded) {
   return actor;
 }
 
-vtkSmartPointer<vtkActor> checker_actor(vtkPolyData* splats, double size) {
+// θ at every splat vertex, for textures that resolve detail finer than a splat. Domain view: the vertex
+// positions themselves. Surface view: θ_i + G_i·(v − p_i), with G_i the least-squares gradient of θ in
+// point i's tangent plane from its 10 nearest neighbours, leaving out neighbours across a seam (another
+// patch, or a jump of θ well above the local rate). Without normals the points' own θ is used.
+std::vector<Vec2> vertex_theta(vtkPolyData* splats, const Scene& scene, int sides) {
+  const auto& d = scene.points;
+  const std::size_t n = d.positions.size();
+  std::vector<Vec2> out(std::size_t(splats->GetNumberOfPoints()));
+  if (scene.view == View::domain) {
+    for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i) {
+      double p[3];
+      splats->GetPoint(i, p);
+      out[std::size_t(i)] = Vec2(p[0], p[1]);
+    }
+    return out;
+  }
+  const io::Array* th = d.find("theta");
+  const io::Array* patch = d.find("patch");
+  auto theta = [&](std::size_t i) { return Vec2(th->at(i, 0), th->at(i, 1)); };
+  const int k = 10;
+  std::vector<int> nb = d.normals.empty() ? std::vector<int>() : nearest_neighbours(d.positions, k);
+  std::vector<double> ratio;
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Matrix2d G = Eigen::Matrix2d::Zero();
+    Vec3 t1 = Vec3::Zero(), t2 = Vec3::Zero();
+    if (!nb.empty()) {
+      Vec3 nn = d.normals[i].normalized();
+      Vec3 a = std::abs(nn.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+      t1 = nn.cross(a).normalized();
+      t2 = nn.cross(t1);
+      ratio.clear();
+      for (int j = 0; j < k; ++j) {
+        int q = nb[i * k + std::size_t(j)];
+        if (q < 0) continue;
+        double dx = (d.positions[std::size_t(q)] - d.positions[i]).norm();
+        ratio.push_back(dx > 0 ? (theta(std::size_t(q)) - theta(i)).norm() / dx : 0);
+      }
+      std::vector<double> sorted = ratio;
+      std::sort(sorted.begin(), sorted.end());
+      // Lower quartile: near a seam up to half the neighbours lie across it, and the median could be theirs.
+      double med = sorted.empty() ? 0 : sorted[sorted.size() / 4];
+      Eigen::Matrix2d AtA = Eigen::Matrix2d::Zero(), AtB = Eigen::Matrix2d::Zero();
+      int used = 0;
+      for (int j = 0, r = 0; j < k; ++j) {
+        int q = nb[i * k + std::size_t(j)];
+        if (q < 0) continue;
+        double rq = ratio[std::size_t(r++)];
+        if (rq > 2.5 * med) continue;  // across a seam
+        if (patch && patch->at(std::size_t(q)) != patch->at(i)) continue;
+        Vec3 dv = d.positions[std::size_t(q)] - d.positions[i];
+        Vec2 a2(dv.dot(t1), dv.dot(t2));
+        Vec2 b = theta(std::size_t(q)) - theta(i);
+        AtA += a2 * a2.transpose();
+        AtB += a2 * b.transpose();
+        ++used;
+      }
+      if (used >= 3 && AtA.determinant() > 1e-12 * AtA.trace() * AtA.trace()) G = AtA.ldlt().solve(AtB).transpose();
+    }
+    for (int v = 0; v < sides; ++v) {
+      vtkIdType id = vtkIdType(i) * sides + v;
+      double p[3];
+      splats->GetPoint(id, p);
+      Vec3 dv = Vec3(p[0], p[1], p[2]) - d.positions[i];
+      out[std::size_t(id)] = theta(i) + G * Vec2(dv.dot(t1), dv.dot(t2));
+    }
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkActor> checker_actor(vtkPolyData* splats, const std::vector<Vec2>& theta, double size, bool shaded) {
   auto tc = vtkSmartPointer<vtkFloatArray>::New();
   tc->SetName("TCoords");
   tc->SetNumberOfComponents(2);
   tc->SetNumberOfTuples(splats->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i) {
-    double p[3];
-    splats->GetPoint(i, p);
-    tc->SetTuple2(i, p[0] / (2 * size), p[1] / (2 * size));  // one texel per square
-  }
+  for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i)
+    tc->SetTuple2(i, theta[std::size_t(i)].x() / (2 * size), theta[std::size_t(i)].y() / (2 * size));  // a texel per square
   splats->GetPointData()->SetTCoords(tc);
   auto img = vtkSmartPointer<vtkImageData>::New();
   img->SetDimensions(2, 2, 1);
@@ -97,7 +163,7 @@ vtkSmartPointer<vtkActor> checker_actor(vtkPolyData* splats, double size) {
   tex->InterpolateOff();
   tex->RepeatOn();
   tex->EdgeClampOff();
-  auto actor = actor_of(splats, false);
+  auto actor = actor_of(splats, shaded);
   actor->GetMapper()->ScalarVisibilityOff();
   actor->GetProperty()->SetColor(1, 1, 1);
   actor->SetTexture(tex);
@@ -130,17 +196,15 @@ void clamp_to_patches(vtkPolyData* splats, const Points& points, int sides,
   pts->Modified();
 }
 
-vtkSmartPointer<vtkActor> isoline_actor(vtkPolyData* splats, int component, double lo, double hi, int lines) {
+vtkSmartPointer<vtkActor> isoline_actor(vtkPolyData* splats, const std::vector<Vec2>& theta, int component, double lo,
+                                        double hi, int lines, bool shaded) {
   double span = hi > lo ? hi - lo : 1.0;
   auto tc = vtkSmartPointer<vtkFloatArray>::New();
   tc->SetName("TCoords");
   tc->SetNumberOfComponents(2);
   tc->SetNumberOfTuples(splats->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i) {
-    double p[3];
-    splats->GetPoint(i, p);
-    tc->SetTuple2(i, std::clamp((p[component] - lo) / span, 0.0, 1.0), 0.5);
-  }
+  for (vtkIdType i = 0; i < splats->GetNumberOfPoints(); ++i)
+    tc->SetTuple2(i, std::clamp((theta[std::size_t(i)][component] - lo) / span, 0.0, 1.0), 0.5);
   splats->GetPointData()->SetTCoords(tc);
   const int n = 2048;
   auto img = vtkSmartPointer<vtkImageData>::New();
@@ -157,7 +221,7 @@ vtkSmartPointer<vtkActor> isoline_actor(vtkPolyData* splats, int component, doub
   tex->SetInputData(img);
   tex->InterpolateOff();
   tex->EdgeClampOn();
-  auto actor = actor_of(splats, false);
+  auto actor = actor_of(splats, shaded);
   actor->GetMapper()->ScalarVisibilityOff();
   actor->GetProperty()->SetColor(1, 1, 1);
   actor->SetTexture(tex);
@@ -482,13 +546,15 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
     for (auto& r : radii) r *= std::cos(M_PI / 6) / std::cos(M_PI / 4);
   auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ(), sides);
   if (domain && !scene.patch_rects.empty()) clamp_to_patches(splats, data.positions, sides, scene.patch_rects);
-  if (domain && field.kind == FieldKind::checkerboard) {
-    // In the domain every splat vertex knows its own θ: a 2×2 checker texture with nearest filtering
-    // draws the squares' edges exactly, instead of at the resolution of the points.
-    renderer->AddActor(checker_actor(splats, field.checker_size));
-  } else if (domain && field.kind == FieldKind::isolines) {
-    // Same for θ1/θ2 isolines: a 1-D texture of the colour map with the lines baked in.
-    renderer->AddActor(isoline_actor(splats, field.name == "theta1" ? 0 : 1, field.min, field.max, o.isolines));
+  if (field.kind == FieldKind::checkerboard || field.kind == FieldKind::isolines) {
+    // θ at every splat vertex, and a texture: a 2×2 checker (nearest filtering) or a 1-D colour map with
+    // the isolines baked in draws square edges and lines at the image's resolution, not the points'.
+    std::vector<Vec2> vt = vertex_theta(splats, scene, sides);
+    if (field.kind == FieldKind::checkerboard)
+      renderer->AddActor(checker_actor(splats, vt, field.checker_size, !domain));
+    else
+      renderer->AddActor(isoline_actor(splats, vt, field.name == "theta1" ? 0 : 1, field.min, field.max, o.isolines,
+                                       !domain));
   } else {
     renderer->AddActor(actor_of(splats, !domain));
   }

@@ -88,6 +88,26 @@ std::vector<double> kth_neighbour_distance(const Points& points, int k) {
   return out;
 }
 
+std::vector<int> nearest_neighbours(const Points& points, int k) {
+  const std::size_t n = points.size();
+  k = std::max(0, std::min<int>(k, int(n) - 1));
+  std::vector<int> out(n * std::size_t(k), -1);
+  if (k == 0) return out;
+  const std::size_t kk = std::size_t(k) + 1;
+  CloudAdaptor adaptor{points};
+  Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  std::vector<std::size_t> idx(kk);
+  std::vector<double> d2(kk);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t found = tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < found && m < std::size_t(k); ++j)
+      if (idx[j] != i) out[i * std::size_t(k) + m++] = int(idx[j]);
+  }
+  return out;
+}
+
 vtkSmartPointer<vtkPolyData> make_splats(const Points& points, const Points& normals, const std::vector<double>& radii,
                                          const std::vector<Rgb>& colors, const Vec3& fallback_normal, int sides) {
   const std::size_t n = points.size();

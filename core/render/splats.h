@@ -17,6 +17,9 @@ namespace ps::render {
 // threads; coincident points count). The last result is cached by a fingerprint of the positions.
 std::vector<double> kth_neighbour_distance(const Points& points, int k);
 
+// The k nearest other points of every point, row-major (n × k; -1 where fewer exist).
+std::vector<int> nearest_neighbours(const Points& points, int k);
+
 // Polygons: one regular `sides`-gon (circumradius radii[i]) per point, in the plane normal to normals[i] (or to
 // `fallback_normal` when normals is empty), with the point's colour and normal on its vertices.
 vtkSmartPointer<vtkPolyData> make_splats(const Points& points, const Points& normals, const std::vector<double>& radii,
