@@ -7,4 +7,4 @@ add_library(ps_pointcloud STATIC
   shapes.cpp
   selection.cpp)
 target_include_directories(ps_pointcloud SYSTEM PUBLIC ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(ps_pointcloud PUBLIC ps_common ps_io PRIVATE CGAL::CGAL pointshell_warnings)
+target_link_libraries(ps_pointcloud PUBLIC ps_common ps_io PRIVATE pointshell_warnings)

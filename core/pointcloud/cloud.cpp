@@ -52,7 +52,12 @@ std::uint64_t Cloud::normals_version() const { return uses_given_normals() ? 0 :
 
 const Points& Cloud::normals() const {
   if (uses_given_normals()) return given_normals_;
-  return normals_.get(normal_key(), [&] { return pointcloud::estimate_normals(positions_, normal_options_); });
+  return normals_.get(normal_key(), [&] {
+    require(size() > std::size_t(normal_options_.k),
+            "a cloud of " + std::to_string(size()) + " points is too small to estimate normals with k = " +
+                std::to_string(normal_options_.k));
+    return pointcloud::estimate_normals(positions_, neighbours(normal_options_.k), normal_options_);
+  });
 }
 
 void Cloud::estimate_normals(const NormalOptions& options) {

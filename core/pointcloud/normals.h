@@ -1,10 +1,11 @@
 #pragma once
-// Normal estimation with a consistent orientation (math-notes §1): PCA or jet fitting over the k nearest
-// neighbours (CGAL), then orientation by minimum-spanning-tree propagation (CGAL's mst_orient_normals),
-// which points the normal of the highest point towards +z: outward on closed surfaces.
+// Normal estimation with a consistent orientation (math-notes §1): PCA (plane) or jet (quadric) fitting
+// over the k nearest neighbours, then orientation by minimum-spanning-tree propagation, which points the
+// normal of each component's highest point towards +z: outward on closed surfaces.
 #include <string>
 
 #include "core/common/types.h"
+#include "core/pointcloud/knn.h"
 
 namespace ps::pointcloud {
 
@@ -13,8 +14,8 @@ struct NormalOptions {
   std::string method = "jet";  // "jet" (quadric fit: exact to second order) | "pca" (plane fit, faster)
 };
 
-// Unit normals, consistently oriented. Throws ps::Error if the cloud is too small for k or the
-// orientation graph does not reach every point (the cloud has separate pieces: use a larger k).
-Points estimate_normals(const Points& points, const NormalOptions& options);
+// Unit normals, consistently oriented, from the k-nearest-neighbour table (nb.k == options.k).
+// Throws ps::Error naming the point where a neighbourhood is degenerate.
+Points estimate_normals(const Points& points, const Neighbours& nb, const NormalOptions& options);
 
 }  // namespace ps::pointcloud
