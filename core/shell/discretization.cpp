@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "core/common/error.h"
@@ -144,7 +145,36 @@ void ShapeFunctions::collect(int patch, const Vec2& theta, std::vector<SupportNo
     if (m.from_patch != patch) continue;
     // Only nodes within a support of the side can reach across it.
     if (-beyond_side(domain, m.side, theta) >= max_half_width_[across_axis(m.side)]) continue;
-    gather(m.to_patch, m.apply(theta), &m, theta, out);
+    const Vec2 there = m.apply(theta);
+    gather(m.to_patch, there, &m, theta, out);
+    // Near a corner where seams meet (a torus's fundamental domain, four patches at a point), the nodes
+    // in the diagonal quadrant are two seams away: cross the perpendicular seam of the patch reached.
+    const Eigen::AlignedBox2d& q = domains_[std::size_t(m.to_patch)];
+    int landed = 0;
+    for (int side = 1; side < 4; ++side)
+      if (beyond_side(q, side, there) > beyond_side(q, landed, there)) landed = side;
+    const std::size_t first_diagonal = out.size();
+    for (const SeamMap& m2 : maps_) {
+      if (m2.from_patch != m.to_patch || across_axis(m2.side) == across_axis(landed)) continue;
+      if (-beyond_side(q, m2.side, there) >= max_half_width_[across_axis(m2.side)]) continue;
+      SeamMap both;   // m2 ∘ m: from this patch, beyond m's side, no interval test (corners are glued)
+      both.from_patch = patch;
+      both.side = m.side;
+      both.to_patch = m2.to_patch;
+      both.rotation = m2.rotation * m.rotation;
+      both.translation = m2.rotation * m.translation + m2.translation;
+      both.lo = -std::numeric_limits<double>::infinity();
+      both.hi = std::numeric_limits<double>::infinity();
+      gather(m2.to_patch, m2.apply(there), &both, theta, out);
+    }
+    // The same diagonal image is reached both ways round the corner: keep it once.
+    for (std::size_t k = first_diagonal; k < out.size(); ++k)
+      for (std::size_t j = 0; j < k; ++j)
+        if (out[j].node == out[k].node && (out[j].theta - out[k].theta).norm() <= 1e-9 * (1 + out[k].theta.norm())) {
+          out.erase(out.begin() + long(k));
+          --k;
+          break;
+        }
   }
 }
 

@@ -158,4 +158,44 @@ AnalyticShape two_patch_plate(int n, bool reflect, unsigned seed) {
   return s;
 }
 
+AnalyticShape torus(double R, double r, int n, unsigned seed) {
+  AnalyticShape s;
+  pointcloud::Cloud c = pointcloud::shapes::torus(R, r, {n, seed});
+  const double q = std::sqrt(R * R - r * r);
+  const double W = 2 * kPi * r / q;
+  const double k = std::sqrt((R - r) / (R + r));
+  s.param.genus = 1;
+  s.param.forms = 2;
+  s.param.patches.push_back(patch_with(Vec2(0, -W / 2), Vec2(2 * kPi, W / 2), "torus"));
+  param::Seam a;
+  a.side_a = 1;
+  a.side_b = 0;
+  a.translation = Vec2(-2 * kPi, 0);
+  a.from = -W / 2;
+  a.to = W / 2;
+  param::Seam b;
+  b.side_a = 3;
+  b.side_b = 2;
+  b.translation = Vec2(0, -W);
+  b.from = 0;
+  b.to = 2 * kPi;
+  s.param.seams = {a, b};
+  for (const Vec3& x : c.positions()) {
+    double u = std::atan2(x.y(), x.x());
+    if (u < 0) u += 2 * kPi;
+    const double v = std::atan2(x.z(), std::hypot(x.x(), x.y()) - R);
+    const double w = 2 * r / q * std::atan(k * std::tan(v / 2));
+    s.param.theta.emplace_back(u, std::clamp(w, -W / 2, W / 2));
+    s.param.patch.push_back(0);
+    s.param.lambda.push_back(R + r * std::cos(v));
+  }
+  for (std::size_t i = 0; i < c.size(); ++i) s.param.patches[0].points.push_back(int(i));
+  s.cloud = std::make_unique<pointcloud::Cloud>(std::move(c));
+  s.surface = [R, r, q, k](int, const Vec2& t) {
+    const double v = 2 * std::atan(std::tan(t.y() * q / (2 * r)) / k);
+    return Vec3((R + r * std::cos(v)) * std::cos(t.x()), (R + r * std::cos(v)) * std::sin(t.x()), r * std::sin(v));
+  };
+  return s;
+}
+
 }  // namespace ps::shell::testing

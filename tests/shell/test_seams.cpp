@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -137,6 +138,49 @@ void compare_with_single_patch(bool reflect) {
 
 TEST(Seams, TwoPatchesByTranslationEqualOnePatch) { compare_with_single_patch(false); }
 TEST(Seams, TwoPatchesByPointReflectionEqualOnePatch) { compare_with_single_patch(true); }
+
+// Torus: the four corners of the fundamental rectangle are one point. A point next to a corner needs the
+// nodes of the diagonal quadrant, two seams away; with them the shape functions agree at all four corners.
+TEST(Seams, TorusCornersSeeAllFourQuadrants) {
+  auto s = testing::torus(2, 1, 8000);
+  DiscretizationOptions o;
+  o.target_nodes = 300;
+  const Discretization d = discretize(*s.cloud, s.param, o);
+  const Eigen::AlignedBox2d box = s.param.patches[0].domain;
+  const double e = 1e-7;
+  const Vec2 lo = box.min(), hi = box.max();
+  const Vec2 corners[4] = {Vec2(lo.x() + e, lo.y() + e), Vec2(hi.x() - e, lo.y() + e), Vec2(lo.x() + e, hi.y() - e),
+                           Vec2(hi.x() - e, hi.y() - e)};
+  std::vector<ShapeValues> v;
+  for (const Vec2& c : corners) v.push_back(d.evaluate(0, c));
+  auto sorted = [](std::vector<int> n) {
+    std::sort(n.begin(), n.end());
+    return n;
+  };
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_EQ(sorted(v[std::size_t(k)].nodes), sorted(v[0].nodes)) << "corner " << k;
+    EXPECT_LT((d.reference_position(v[std::size_t(k)]) - d.reference_position(v[0])).norm(), 1e-5);
+    EXPECT_LT((v[std::size_t(k)].combine(v[std::size_t(k)].N1, d.reference) - v[0].combine(v[0].N1, d.reference)).norm(), 1e-4);
+  }
+  // The corner is the inner equator point (R − r, 0, 0) (u = 0, w = ±W/2 ↔ v = ±π).
+  EXPECT_LT((d.reference_position(v[0]) - Vec3(1, 0, 0)).norm(), 2e-3);
+  // Nodes from every quadrant: their cells lie near each of the four corners.
+  int quadrants = 0;
+  for (int qx = 0; qx < 2; ++qx)
+    for (int qy = 0; qy < 2; ++qy) {
+      bool found = false;
+      for (int n : v[0].nodes) {
+        const Vec2 t = d.nodes[std::size_t(n)].theta;
+        if ((t.x() > box.center().x()) == bool(qx) && (t.y() > box.center().y()) == bool(qy)) found = true;
+      }
+      quadrants += found ? 1 : 0;
+    }
+  EXPECT_EQ(quadrants, 4);
+  // λ varies 3× around the tube: the tree is graded and still balanced, the fit good.
+  EXPECT_TRUE(d.tree.balanced());
+  EXPECT_GE(d.tree.max_depth(), 1);
+  EXPECT_LT(d.fit.relative_rms, 1e-3);
+}
 
 }  // namespace
 }  // namespace ps::shell
