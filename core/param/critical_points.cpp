@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 
 #include "core/common/error.h"
 #include "core/pointcloud/cloud.h"
+#include "core/pointcloud/knn.h"
 
 namespace ps::param {
 
@@ -145,6 +147,14 @@ std::vector<IndexedPoint> find_indexed_points(const pointcloud::Cloud& cloud, co
     }
   }
 
+  // Distance to the nearest singular point: a ring must stay inside it (on a thin tube the saddles next to
+  // the Dirichlet extremes lie within half a circumference of them).
+  Points singular_points;
+  for (std::size_t p = 0; p < n; ++p)
+    if (singular[p]) singular_points.push_back(x[p]);
+  std::unique_ptr<pointcloud::KdTree> singular_tree;
+  if (!singular_points.empty()) singular_tree = std::make_unique<pointcloud::KdTree>(singular_points);
+
   // Centre, extent and ring winding of a set of candidates.
   auto evaluate = [&](std::vector<int> members) {
     IndexedPoint ip;
@@ -156,12 +166,23 @@ std::vector<IndexedPoint> find_indexed_points(const pointcloud::Cloud& cloud, co
       ip.extent = std::max(ip.extent, (x[std::size_t(m)] - x[std::size_t(ip.point)]).norm());
     ip.ring_inner = ip.extent + options.ring_inner * h;
     ip.ring_outer = ip.ring_inner + options.ring_width * h;
+    if (singular_tree) {
+      const Vec3& c = x[std::size_t(ip.point)];
+      double clear = (singular_points[std::size_t(singular_tree->nearest(c))] - c).norm() - h;
+      if (ip.ring_outer > clear) {
+        // Shrink the ring to fit; too thin or too close to the candidates and it cannot decide.
+        ip.ring_outer = clear;
+        ip.ring_inner = std::max(ip.extent + h, clear - options.ring_width * h);
+        if (ip.ring_outer - ip.ring_inner < 1.5 * h) {
+          ip.touches_singular = true;
+          return ip;
+        }
+      }
+    }
     ip.sign_changes = changes[std::size_t(ip.point)];
     Winding w = ring_winding(cloud, field, ip.point, ip.ring_inner, ip.ring_outer);
     ip.index = w.index;
     ip.reliable = w.reliable;
-    for (int q : cloud.tree().radius(x[std::size_t(ip.point)], ip.ring_outer))
-      if (singular[std::size_t(q)]) ip.touches_singular = true;
     return ip;
   };
 

@@ -54,14 +54,14 @@ struct IndexedPoint {
   double extent = 0;         // largest distance from the centre to a member
   double ring_inner = 0, ring_outer = 0;
   bool reliable = false;
-  bool touches_singular = false;  // the ring reaches a point flagged singular: its index is not its own
+  bool touches_singular = false;  // too close to a singular point for a ring: index undecided
 };
 
 // Finds the points of nonzero index of `field`. `changes` are the sign changes per point (from
 // sign_changes()). Points flagged in `excluded` are never candidates. Points flagged in `singular`
 // (Dirichlet sets, boundary points) carry an index of their own (a Dirichlet point is an extremum) or cut
-// the ring (a boundary): a cluster whose ring reaches one is flagged touches_singular and its index is
-// meaningless.
+// the ring (a boundary): rings are shrunk to stay clear of them, and a cluster too close for any ring is
+// flagged touches_singular (its index is then meaningless).
 std::vector<IndexedPoint> find_indexed_points(const pointcloud::Cloud& cloud, const std::vector<Vec3>& field,
                                               const std::vector<int>& changes, const std::vector<char>& excluded,
                                               const std::vector<char>& singular, const IndexOptions& options);

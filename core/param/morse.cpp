@@ -122,15 +122,15 @@ MorseFunction fair_morse_function(const pointcloud::Cloud& cloud, const MorseOpt
   m.gradient = grad.gradient(sol);
 
   // === Critical points by index, away from the Dirichlet sets and boundaries (their stencils are cut).
-  // A ring that encloses a Dirichlet point sees its index (+1), so candidates are excluded within a ring
-  // radius of the Dirichlet sets and of the boundary, and clusters whose ring still reaches one are
-  // dropped (a saddle that close to the extremes would be a sampling artefact).
+  // A ring that encloses a Dirichlet point sees its index (+1): rings are kept clear of the Dirichlet sets
+  // and the boundary (find_indexed_points shrinks them), and candidates within two spacings of those are
+  // ignored (their stencils are cut, or the function is singular there).
   std::vector<char> excluded(n, 0), singular(n, 0);
   for (int i : m.minimum) singular[std::size_t(i)] = 1;
   for (int i : m.maximum) singular[std::size_t(i)] = 1;
   for (std::size_t i = 0; i < n; ++i)
     if (is_boundary[i]) singular[i] = 1;
-  const double exclusion = (options.index.ring_inner + options.index.ring_width + 1) * cloud.spacing();
+  const double exclusion = 2 * cloud.spacing();
   auto exclude_around = [&](int i) {
     for (int q : cloud.tree().radius(cloud.position(std::size_t(i)), exclusion)) excluded[std::size_t(q)] = 1;
   };

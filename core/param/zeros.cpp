@@ -1,0 +1,64 @@
+#include "core/param/zeros.h"
+
+#include <sstream>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/pointcloud/cloud.h"
+
+namespace ps::param {
+
+ZeroPoints find_zeros(const pointcloud::Cloud& cloud, const Points& omega1, int expected, const IndexOptions& options) {
+  log::ScopedTimer timer("zero points");
+  const std::size_t n = cloud.size();
+  require(omega1.size() == n, "zeros: the 1-form has " + std::to_string(omega1.size()) + " vectors for " +
+                                  std::to_string(n) + " points");
+  const Points& x = cloud.positions();
+  auto changes = sign_changes(cloud, options.k, [&](int p, int q) {
+    return 0.5 * (omega1[std::size_t(p)] + omega1[std::size_t(q)]).dot(x[std::size_t(q)] - x[std::size_t(p)]);
+  });
+  // The boundary cuts the stencils and the rings.
+  const auto& is_boundary = cloud.boundaries().is_boundary;
+  std::vector<char> excluded(n, 0), singular(n, 0);
+  const double reach = (options.ring_inner + options.ring_width + 1) * cloud.spacing();
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_boundary[i]) {
+      singular[i] = 1;
+      for (int q : cloud.tree().radius(x[i], reach)) excluded[std::size_t(q)] = 1;
+    }
+  auto found = find_indexed_points(cloud, omega1, changes, excluded, singular, options);
+
+  ZeroPoints z;
+  std::ostringstream list;
+  list.precision(4);
+  for (const auto& c : found) {
+    if (c.touches_singular) {
+      ++z.unresolved;
+      continue;
+    }
+    const Vec3& p = x[std::size_t(c.point)];
+    if (c.index > 0)
+      throw Error("zeros: the 1-form has a source or sink (index +" + std::to_string(c.index) + ") at (" +
+                  std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+                  "): it is not harmonic there (a holomorphic 1-form has only zeros of negative index); "
+                  "the cloud is too noisy or sparse for the operator: try more neighbours or resample");
+    z.zeros.push_back({c.point, -c.index, c.reliable});
+    z.count += -c.index;
+    list << " (" << p.x() << ", " << p.y() << ", " << p.z() << ") ×" << -c.index;
+  }
+  timer.set_extra(std::to_string(z.count) + " zeros");
+  if (expected >= 0 && z.count != expected) {
+    std::ostringstream s;
+    s << "zeros: found " << z.count << " zero points of the holomorphic 1-form (with multiplicity)";
+    if (z.count) s << " at" << list.str();
+    if (z.unresolved) s << ", " << z.unresolved << " more candidates next to the boundary not resolved";
+    s << "; the topology requires 2g - 2 + b = " << expected
+      << ". The 1-form is inaccurate (try the robust Laplacian, more neighbours, or resample), or the topology "
+         "found is wrong";
+    throw Error(s.str());
+  }
+  return z;
+}
+
+}  // namespace ps::param

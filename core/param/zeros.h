@@ -1,0 +1,38 @@
+#pragma once
+// Zero points of a holomorphic 1-form ω = (ω1, ω2 = *ω1) on the cloud (paper §3.2, "Locate their zero
+// points"; math-notes §2). A zero of multiplicity m is a saddle of the local integral θ1 with 2(m + 1)
+// sign changes of θ1(q) − θ1(p) around it, and ω1 winds −m times around it; on a closed genus-g surface
+// the multiplicities sum to 2g − 2 (Poincaré–Hopf), with b boundaries on which the harmonic functions are
+// constant to 2g − 2 + b. Found by index (core/param/critical_points.h), not by a small magnitude alone:
+// θ1(q) − θ1(p) is the midpoint-rule integral ½(ω1(p) + ω1(q)) · (q − p), candidates are its sign-change
+// anomalies and the local minima of |ω1|, and the ring winding of ω1 decides. Zeros closer to a boundary
+// than a ring cannot be counted this way and are reported as unresolved.
+#include <vector>
+
+#include "core/common/types.h"
+#include "core/param/critical_points.h"
+
+namespace ps::pointcloud {
+class Cloud;
+}
+
+namespace ps::param {
+
+struct ZeroPoint {
+  int point = -1;         // the cloud point at the zero
+  int multiplicity = 1;   // −(winding number of ω1 around it)
+  bool reliable = true;   // the ring was well sampled and its winding close to an integer
+};
+
+struct ZeroPoints {
+  std::vector<ZeroPoint> zeros;
+  int count = 0;          // with multiplicity
+  int unresolved = 0;     // candidate clusters next to the boundary, not counted
+};
+
+// omega1: one tangent vector per point. expected >= 0: throw ps::Error when the count differs (naming what
+// was found: positions, multiplicities, the expected 2g − 2 + b, and what to try).
+ZeroPoints find_zeros(const pointcloud::Cloud& cloud, const Points& omega1, int expected = -1,
+                      const IndexOptions& options = {});
+
+}  // namespace ps::param
