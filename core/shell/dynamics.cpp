@@ -45,6 +45,17 @@ void Dynamics::initial_acceleration(DynamicState& s, Loads& loads) {
 
 StepReport Dynamics::step(DynamicState& s, Loads& loads, double dt, Integrator integ) {
   require(dt > 0 && std::isfinite(dt), "step: dt must be positive");
+  try {
+    return step_impl(s, loads, dt, integ);
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    if (msg.rfind("step ", 0) == 0) throw;  // already names the step
+    throw Error("step " + std::to_string(s.step + 1) + " at t = " + std::to_string(s.time + dt) + ": " + msg +
+                "; the state at t = " + std::to_string(s.time) + " is kept");
+  }
+}
+
+StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integrator integ) {
   const double t0 = log::now();
   StepReport rep;
   const int n = as_.dofs();

@@ -58,6 +58,7 @@ class Dynamics {
  private:
   Eigen::SparseMatrix<double> effective(double c0, double c1, const Eigen::SparseMatrix<double>& K) const;
   void initial_acceleration(DynamicState& s, Loads& loads);
+  StepReport step_impl(DynamicState& s, Loads& loads, double dt, Integrator integrator);
 
   const Assembler& as_;
   DynamicsOptions o_;

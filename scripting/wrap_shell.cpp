@@ -1,0 +1,427 @@
+// Lua glue for shells (lua-api.md "Shell"): ps.shell and the Shell methods. Only argument checking and
+// conversion; the mechanics is core/shell/shell.h. Indices are 1-based here and 0-based in the core.
+#include <memory>
+#include <string>
+
+#include "core/shell/shell.h"
+#include "scripting/lua_runtime.h"
+#include "scripting/module.h"
+#include "scripting/param_object.h"
+
+namespace ps::lua {
+
+namespace {
+
+using shell::Shell;
+constexpr const char* kShell = "Shell";
+constexpr const char* kSelection = "Selection";
+
+struct ShellObject {
+  std::shared_ptr<pointcloud::Cloud> cloud;
+  std::shared_ptr<const param::Parameterization> param;
+  std::unique_ptr<Shell> shell;
+};
+
+Shell& self(lua_State* L) {
+  auto& obj = check_object<ShellObject>(L, 1, kShell, "self (use ':' to call methods)");
+  if (!obj.shell) throw ArgError("self is not a valid Shell");
+  return *obj.shell;
+}
+
+// A Lua function kept in the registry for as long as a load schedule needs it.
+struct LuaRef {
+  lua_State* L;
+  int ref;
+  LuaRef(lua_State* state, int idx) : L(state) {
+    lua_pushvalue(L, idx);
+    ref = luaL_ref(L, LUA_REGISTRYINDEX);
+  }
+  ~LuaRef() { luaL_unref(L, LUA_REGISTRYINDEX, ref); }
+  LuaRef(const LuaRef&) = delete;
+  LuaRef& operator=(const LuaRef&) = delete;
+  // Calls f(t), leaving its single result on the stack.
+  void call(double t) const {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
+    const int f = lua_gettop(L);
+    lua_pushnumber(L, t);
+    call_lua(L, f, 1, 1);
+    lua_remove(L, f);
+  }
+};
+
+// A selection: Selection userdata or a Lua list of 1-based point indices.
+std::vector<int> selection(lua_State* L, int idx, const Shell& s, const char* what) {
+  if (auto* p = test_object<std::vector<int>>(L, idx, kSelection)) {
+    if (!*p) throw ArgError(std::string(what) + " is not a valid Selection");
+    return **p;
+  }
+  if (lua_type(L, idx) == LUA_TTABLE) return check_index_list(L, idx, s.point_count(), what);
+  throw ArgError(std::string(what) + " must be a Selection or a list of point indices");
+}
+
+// {x, y, z} or function(t) return {x, y, z} end.
+shell::VecSchedule vec_schedule(lua_State* L, int idx, const char* what) {
+  if (lua_type(L, idx) == LUA_TFUNCTION) {
+    auto ref = std::make_shared<LuaRef>(L, idx);
+    const std::string name = what;
+    return [ref, name](double t) {
+      ref->call(t);
+      const Vec3 v = check_vec3(ref->L, -1, (name + " (returned by the schedule function)").c_str());
+      lua_pop(ref->L, 1);
+      return v;
+    };
+  }
+  const Vec3 v = check_vec3(L, idx, what);
+  return [v](double) { return v; };
+}
+
+shell::ScalarSchedule scalar_schedule(lua_State* L, int idx, const char* what) {
+  if (lua_type(L, idx) == LUA_TFUNCTION) {
+    auto ref = std::make_shared<LuaRef>(L, idx);
+    const std::string name = what;
+    return [ref, name](double t) {
+      ref->call(t);
+      const double v = check_number(ref->L, -1, (name + " (returned by the schedule function)").c_str());
+      lua_pop(ref->L, 1);
+      return v;
+    };
+  }
+  const double v = check_number(L, idx, what);
+  return [v](double) { return v; };
+}
+
+void push_vec3_field(lua_State* L, const char* name, const Vec3& v) { set_field_vec3(L, name, v); }
+
+int l_shell(lua_State* L) {
+  return guarded(L, "ps.shell", [&] {
+    check_max_args(L, 2);
+    auto& p = check_object<ParamObject>(L, 1, kParamType, "p");
+    Options opt(L, 2, {"E", "nu", "thickness", "density", "nodes", "spacing", "basis", "eta", "quadrature",
+                       "nonlinear", "damping", "constraints", "penalty", "lumped_mass", "constraint_spacing",
+                       "weak_constraints"});
+    shell::ShellOptions o;
+    o.material.E = opt.number("E", o.material.E);
+    o.material.nu = opt.number("nu", o.material.nu);
+    o.material.thickness = opt.number("thickness", o.material.thickness);
+    o.material.density = opt.number("density", o.material.density);
+    o.discretization.target_nodes = int(opt.integer("nodes", o.discretization.target_nodes));
+    o.discretization.spacing = opt.number("spacing", o.discretization.spacing);
+    o.discretization.basis = shell::parse_basis(opt.choice("basis", "quadratic", {"linear", "quadratic", "cubic"}));
+    o.discretization.eta = opt.number("eta", o.discretization.eta);
+    o.discretization.quadrature_order = int(opt.integer("quadrature", o.discretization.quadrature_order));
+    o.nonlinear = opt.boolean("nonlinear", o.nonlinear);
+    o.constraints = shell::parse_constraint_method(opt.choice("constraints", "lagrange", {"lagrange", "penalty"}));
+    o.penalty = opt.number("penalty", o.penalty);
+    o.lumped_mass = opt.boolean("lumped_mass", o.lumped_mass);
+    o.constraint_spacing = opt.number("constraint_spacing", o.constraint_spacing);
+    o.weak_constraints = opt.boolean("weak_constraints", o.weak_constraints);
+    if (opt.push("damping") == LUA_TTABLE) {
+      Options d(L, lua_gettop(L), {"mass", "stiffness"});
+      o.damping_mass = d.number("mass", 0);
+      o.damping_stiffness = d.number("stiffness", 0);
+    } else if (lua_type(L, -1) != LUA_TNIL) {
+      throw ArgError("option 'damping' must be a table {mass =, stiffness =}");
+    }
+    lua_pop(L, 1);
+    require(o.discretization.target_nodes > 0, "nodes must be positive");
+    auto obj = std::make_shared<ShellObject>();
+    obj->cloud = p.cloud;
+    obj->param = p.param;
+    obj->shell = std::make_unique<Shell>(*p.cloud, *p.param, o);
+    push_object(L, obj, kShell);
+    return 1;
+  });
+}
+
+int l_info(lua_State* L) {
+  return guarded(L, "Shell:info", [&] {
+    check_max_args(L, 1);
+    const Shell& s = self(L);
+    const shell::ShellInfo i = s.info();
+    lua_newtable(L);
+    set_field(L, "nodes", i.nodes);
+    set_field(L, "dofs", i.dofs);
+    set_field(L, "cells", i.cells);
+    set_field(L, "quadrature_points", i.quadrature_points);
+    set_field(L, "constraints", i.constraint_rows);
+    set_field(L, "mean_active_nodes", i.mean_active_nodes);
+    set_field(L, "basis", shell::to_string(s.options().discretization.basis));
+    set_field(L, "eta", s.discretization().eta);
+    set_field(L, "seconds", i.discretization_seconds);
+    return 1;
+  });
+}
+
+int l_fix(lua_State* L) {
+  return guarded(L, "Shell:fix", [&] {
+    check_max_args(L, 3);
+    Shell& s = self(L);
+    const auto sel = selection(L, 2, s, "sel");
+    s.fix(sel, is_none_or_nil(L, 3) ? "xyz" : check_string(L, 3, "components"));
+    return 0;
+  });
+}
+
+int l_clamp(lua_State* L) {
+  return guarded(L, "Shell:clamp", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    s.clamp(selection(L, 2, s, "sel"));
+    return 0;
+  });
+}
+
+int l_symmetry(lua_State* L) {
+  return guarded(L, "Shell:symmetry", [&] {
+    check_max_args(L, 3);
+    Shell& s = self(L);
+    s.symmetry(selection(L, 2, s, "sel"), check_vec3(L, 3, "normal"));
+    return 0;
+  });
+}
+
+int l_force(lua_State* L) {
+  return guarded(L, "Shell:force", [&] {
+    check_max_args(L, 3);
+    Shell& s = self(L);
+    s.force(selection(L, 2, s, "sel"), vec_schedule(L, 3, "force"));
+    return 0;
+  });
+}
+
+int l_pressure(lua_State* L) {
+  return guarded(L, "Shell:pressure", [&] {
+    check_max_args(L, 2);
+    self(L).pressure(scalar_schedule(L, 2, "p"));
+    return 0;
+  });
+}
+
+int l_surface_load(lua_State* L) {
+  return guarded(L, "Shell:surface_load", [&] {
+    check_max_args(L, 2);
+    self(L).surface_load(vec_schedule(L, 2, "load"));
+    return 0;
+  });
+}
+
+int l_gravity(lua_State* L) {
+  return guarded(L, "Shell:gravity", [&] {
+    check_max_args(L, 2);
+    self(L).gravity(vec_schedule(L, 2, "g"));
+    return 0;
+  });
+}
+
+int l_moment(lua_State* L) {
+  return guarded(L, "Shell:moment", [&] {
+    check_max_args(L, 3);
+    Shell& s = self(L);
+    s.moment(selection(L, 2, s, "sel"), vec_schedule(L, 3, "moment"));
+    return 0;
+  });
+}
+
+int l_solve_static(lua_State* L) {
+  return guarded(L, "Shell:solve_static", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    Options opt(L, 2, {"steps", "tolerance", "max_iterations", "line_search"});
+    shell::StaticOptions o;
+    o.steps = int(opt.integer("steps", o.steps));
+    o.tolerance = opt.number("tolerance", o.tolerance);
+    o.max_iterations = int(opt.integer("max_iterations", o.max_iterations));
+    o.line_search = opt.boolean("line_search", o.line_search);
+    const shell::StaticResult r = s.solve_static(o);
+    lua_newtable(L);
+    set_field(L, "iterations", r.iterations);
+    set_field(L, "residual", r.residual);
+    set_field(L, "seconds", r.seconds);
+    set_field(L, "assembly_seconds", r.assembly_seconds);
+    set_field(L, "factor_seconds", r.factor_seconds);
+    set_field(L, "solve_seconds", r.solve_seconds);
+    return 1;
+  });
+}
+
+int l_modes(lua_State* L) {
+  return guarded(L, "Shell:modes", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    const long long n = check_integer(L, 2, "n");
+    if (n < 1) throw ArgError("n must be at least 1");
+    const shell::ModesResult r = s.modes(int(n));
+    lua_createtable(L, int(r.frequency.size()), 0);
+    for (std::size_t i = 0; i < r.frequency.size(); ++i) {
+      lua_pushnumber(L, r.frequency[i]);
+      lua_rawseti(L, -2, lua_Integer(i + 1));
+    }
+    return 1;
+  });
+}
+
+shell::Integrator integrator_arg(lua_State* L, int idx) {
+  if (is_none_or_nil(L, idx)) return shell::Integrator::backward_euler;
+  const std::string name = check_string(L, idx, "integrator");
+  if (name != "backward_euler" && name != "newmark")
+    throw ArgError("invalid integrator '" + name + "', expected one of: backward_euler, newmark");
+  return shell::parse_integrator(name);
+}
+
+int l_step(lua_State* L) {
+  return guarded(L, "Shell:step", [&] {
+    check_max_args(L, 3);
+    Shell& s = self(L);
+    const double dt = check_number(L, 2, "dt");
+    if (!(dt > 0)) throw ArgError("dt must be positive");
+    s.step(dt, integrator_arg(L, 3));
+    lua_pushnumber(L, s.time());
+    return 1;
+  });
+}
+
+int l_time(lua_State* L) {
+  return guarded(L, "Shell:time", [&] {
+    check_max_args(L, 1);
+    lua_pushnumber(L, self(L).time());
+    return 1;
+  });
+}
+
+int l_run(lua_State* L) {
+  return guarded(L, "Shell:run", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    Options opt(L, 2, {"dt", "steps", "integrator", "on_frame"});
+    shell::RunOptions o;
+    o.dt = opt.number("dt", o.dt);
+    o.steps = int(opt.integer("steps", o.steps));
+    o.integrator = shell::parse_integrator(opt.choice("integrator", "backward_euler", {"backward_euler", "newmark"}));
+    if (!(o.dt > 0)) throw ArgError("dt must be positive");
+    if (o.steps < 0) throw ArgError("steps must be non-negative");
+    std::function<bool(int, double)> cb;
+    const int t = opt.push("on_frame");
+    const int fidx = lua_gettop(L);
+    if (t == LUA_TFUNCTION) {
+      cb = [L, fidx](int index, double time) {
+        lua_newtable(L);
+        set_field(L, "index", index);
+        set_field(L, "time", time);
+        call_lua(L, fidx, 1, 1);
+        const bool stop = lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1);
+        lua_pop(L, 1);
+        return !stop;
+      };
+    } else if (t != LUA_TNIL) {
+      throw ArgError("option 'on_frame' must be a function");
+    }
+    const shell::RunReport r = s.run(o, cb);
+    lua_pop(L, 1);
+    lua_newtable(L);
+    set_field(L, "steps", r.steps);
+    set_field(L, "seconds", r.seconds);
+    set_field(L, "assembly_seconds", r.assembly_seconds);
+    set_field(L, "factor_seconds", r.factor_seconds);
+    set_field(L, "solve_seconds", r.solve_seconds);
+    set_field(L, "factorizations", r.factorizations);
+    return 1;
+  });
+}
+
+int l_displacement(lua_State* L) {
+  return guarded(L, "Shell:displacement", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    push_vec3(L, s.displacement(check_index(L, 2, s.point_count(), "i")));
+    return 1;
+  });
+}
+
+int l_position(lua_State* L) {
+  return guarded(L, "Shell:position", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    push_vec3(L, s.position(check_index(L, 2, s.point_count(), "i")));
+    return 1;
+  });
+}
+
+int l_stress(lua_State* L) {
+  return guarded(L, "Shell:stress", [&] {
+    check_max_args(L, 2);
+    Shell& s = self(L);
+    const shell::PointStress p = s.stress(check_index(L, 2, s.point_count(), "i"));
+    lua_newtable(L);
+    set_field(L, "max_principal", p.max_principal);
+    push_vec3_field(L, "direction", p.direction);
+    push_vec3_field(L, "membrane", p.membrane);
+    push_vec3_field(L, "bending", p.bending);
+    push_vec3_field(L, "top", p.top);
+    push_vec3_field(L, "bottom", p.bottom);
+    return 1;
+  });
+}
+
+int l_energy(lua_State* L) {
+  return guarded(L, "Shell:energy", [&] {
+    check_max_args(L, 1);
+    const shell::Energies e = self(L).energy();
+    lua_newtable(L);
+    set_field(L, "kinetic", e.kinetic);
+    set_field(L, "membrane", e.membrane);
+    set_field(L, "bending", e.bending);
+    set_field(L, "external", e.external);
+    return 1;
+  });
+}
+
+int l_export(lua_State* L) {
+  return guarded(L, "Shell:export", [&] {
+    check_max_args(L, 2);
+    self(L).export_vtp(check_string(L, 2, "path"));
+    return 0;
+  });
+}
+
+int l_tostring(lua_State* L) {
+  auto* p = test_object<ShellObject>(L, 1, kShell);
+  if (p && *p && (*p)->shell)
+    lua_pushfstring(L, "Shell(%d nodes)", (*p)->shell->discretization().node_count());
+  else
+    lua_pushstring(L, "Shell(invalid)");
+  return 1;
+}
+
+}  // namespace
+
+void open_shell(lua_State* L) {
+  static const luaL_Reg methods[] = {{"info", l_info},
+                                     {"fix", l_fix},
+                                     {"clamp", l_clamp},
+                                     {"symmetry", l_symmetry},
+                                     {"force", l_force},
+                                     {"pressure", l_pressure},
+                                     {"surface_load", l_surface_load},
+                                     {"gravity", l_gravity},
+                                     {"moment", l_moment},
+                                     {"solve_static", l_solve_static},
+                                     {"modes", l_modes},
+                                     {"step", l_step},
+                                     {"time", l_time},
+                                     {"run", l_run},
+                                     {"displacement", l_displacement},
+                                     {"position", l_position},
+                                     {"stress", l_stress},
+                                     {"energy", l_energy},
+                                     {"export", l_export},
+                                     {nullptr, nullptr}};
+  register_type<ShellObject>(L, kShell, methods);
+  luaL_getmetatable(L, kShell);
+  lua_pushcfunction(L, l_tostring);
+  lua_setfield(L, -2, "__tostring");
+  lua_pop(L, 1);
+  static const luaL_Reg fns[] = {{"shell", l_shell}, {nullptr, nullptr}};
+  register_functions(L, nullptr, fns);
+}
+
+}  // namespace ps::lua
