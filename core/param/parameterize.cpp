@@ -143,8 +143,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
 
 std::array<double, 2> torus_modulus(const Parameterization& p) {
   require(p.genus == 1 && p.boundaries == 0 && p.periods.size() == 2, "torus_modulus: not a genus-1 parameterization");
-  std::complex<double> a(p.periods[0][0], p.periods[0][1]), b(p.periods[1][0], p.periods[1][1]);
-  if (std::abs(a) < std::abs(b)) std::swap(a, b);
+  const auto [b, a] = reduce_lattice({p.periods[0][0], p.periods[0][1]}, {p.periods[1][0], p.periods[1][1]});
   std::complex<double> t = b / a;
   if (t.imag() < 0) t = -t;
   return {t.real(), t.imag()};

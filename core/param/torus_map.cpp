@@ -9,6 +9,17 @@
 
 namespace ps::param {
 
+std::pair<std::complex<double>, std::complex<double>> reduce_lattice(std::complex<double> a, std::complex<double> b) {
+  if (std::abs(b) < std::abs(a)) std::swap(a, b);
+  for (int it = 0; it < 64; ++it) {
+    const double m = std::round((b * std::conj(a)).real() / std::norm(a));
+    b -= m * a;
+    if (std::abs(b) >= std::abs(a)) break;
+    std::swap(a, b);
+  }
+  return {a, b};
+}
+
 TorusChart torus_to_parallelogram(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
                                   const Cut& cut_a, const Cut& cut_b, const std::vector<double>& combine,
                                   const HarmonicOptions& options) {
@@ -37,8 +48,7 @@ TorusChart torus_to_parallelogram(const pointcloud::Cloud& cloud, const Laplacia
   const std::complex<double> Pb(I1.periods[0], I2.periods[0]), Pa(I1.periods[1], I2.periods[1]);
   require(std::abs(Pa) > 0 && std::abs(Pb) > 0,
           "parameterization: a homology loop has zero period; the cuts do not cut the torus open");
-  std::complex<double> Plong = Pa, Pshort = Pb;
-  if (std::abs(Pb) > std::abs(Pa)) std::swap(Plong, Pshort);
+  auto [Pshort, Plong] = reduce_lattice(Pa, Pb);
   std::complex<double> tau = Pshort / Plong;
   // Rotate ω by the phase of the long period (a complex multiple of a holomorphic form is holomorphic).
   const std::complex<double> rot = std::conj(Plong) / std::abs(Plong);

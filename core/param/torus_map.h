@@ -23,6 +23,11 @@ struct TorusChart {
   std::vector<double> combination;    // (c_a, c_b)
 };
 
+// Lagrange–Gauss reduction of a lattice basis: returns (u, w) spanning the same lattice with |u| ≤ |w| and
+// |Re(w / u)| ≤ ½ (the homology loops the Morse function gives need not be a reduced basis: a torus cut
+// along a and a + b has periods Pa, Pa + Pb, and τ would come out as τ/(1 + τ²) without this).
+std::pair<std::complex<double>, std::complex<double>> reduce_lattice(std::complex<double> a, std::complex<double> b);
+
 // combine: (c_a, c_b), empty for (1, 0) (on a torus every real combination is a complex multiple of
 // the same holomorphic form, so the conformal factor's uniformity does not depend on it).
 TorusChart torus_to_parallelogram(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
