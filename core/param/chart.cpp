@@ -53,8 +53,10 @@ MapQuality map_quality(const pointcloud::Cloud& cloud, const GradientOperator& g
           for (std::size_t c = 0; c < slit_cuts.size(); ++c) d -= double(slit_cuts[c].jump(a, b)) * slits[c];
           return d;
         });
-    Eigen::JacobiSVD<Eigen::Matrix2d> svd(J);
-    const double s1 = svd.singularValues()[0], s2 = svd.singularValues()[1];
+    // Singular values of a 2×2 matrix in closed form: σ1² + σ2² = |J|_F², σ1 σ2 = |det J|.
+    const double fro = J.squaredNorm(), det = std::abs(J.determinant());
+    const double disc = std::sqrt(std::max(0.0, fro * fro - 4 * det * det));
+    const double s1 = std::sqrt(0.5 * (fro + disc)), s2 = s1 > 0 ? det / s1 : 0;
     q.lambda[i] = s1 * s2 > 0 ? 1.0 / std::sqrt(s1 * s2) : 0;
     if (excluded[i]) continue;
     q.distortion[i] = s2 > 0 ? s1 / s2 : std::numeric_limits<double>::infinity();
