@@ -1,0 +1,45 @@
+-- 203: the paper's Fig. 4 — the bunny (libcgal-demo bunny00.off vertices) opened at the two ear tips and
+-- the bottom (3 boundaries: genus 0, b - 1 = 2 holomorphic 1-forms, 2g - 2 + b = 1 zero), parameterized
+-- with the most uniform combination of the two boundary forms; θ1, θ2 exported for ParaView.
+--   pointshell scripts/203_bunny_parameterization.lua [bunny00.off]
+-- The genus is given (genus = 0): the Morse-function detection does not survive this scan yet (docs/param.md).
+local data = os.getenv("POINTSHELL_TEST_DATA")
+local path = ps.args[1] or (data and data .. "/data/meshes/bunny00.off")
+if not path then
+  print("no bunny given: pass the path of bunny00.off (libcgal-demo)")
+  return
+end
+local bunny = ps.load(path)
+local b = bunny:bounds()
+local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
+-- Ear tips: the highest point, and the highest point a fifth of the model away from it (y is up).
+local function highest(c, away)
+  local best, by = nil, -math.huge
+  for i = 1, c:count() do
+    local p = c:position(i)
+    local far = not away or math.sqrt((p[1] - away[1]) ^ 2 + (p[2] - away[2]) ^ 2 + (p[3] - away[3]) ^ 2) > 0.2 * size
+    if far and p[2] > by then best, by = p, p[2] end
+  end
+  return best
+end
+local ear1 = highest(bunny, nil)
+local ear2 = highest(bunny, ear1)
+local r = 0.04 * size
+local opened = bunny:cut_hole(ear1, r):cut_hole(ear2, r)
+local bottom = opened:position(opened:nearest{(b.min[1] + b.max[1]) / 2, b.min[2], (b.min[3] + b.max[3]) / 2})
+opened = opened:cut_hole(bottom, 2 * r)
+
+local t0, c0 = ps.clock(), os.clock()
+local p = ps.parameterize(opened, {genus = 0})
+local wall, cpu = ps.clock() - t0, os.clock() - c0
+local info = p:info()
+local d = p:distortion()
+print(string.format("bunny opened: %d points, genus %d, %d boundaries, %d forms, %d zeros", opened:count(), info.genus,
+                    info.boundaries, info.forms, info.zeros))
+print(string.format("distortion sigma1/sigma2: mean %.3f  p95 %.3f", d.mean, d.p95))
+for k, q in ipairs(p:periods()) do print(string.format("period around boundary %d: %.4f + %.4f i", k + 1, q[1], q[2])) end
+print(string.format("parameterize: %.2f s wall, %.2f s cpu (paper: 99.85 s for 50,002 points)", wall, cpu))
+assert(info.genus == 0 and info.boundaries == 3 and info.forms == 2, "wrong topology")
+assert(info.zeros == 1, "the combined form must have 2g - 2 + b = 1 zero")
+p:export("out/bunny_param.vtp")
+print("wrote out/bunny_param.vtp (theta, lambda, distortion, zero, omega1, omega2, form1, form2)")
