@@ -31,8 +31,9 @@ struct ZeroPoints {
 };
 
 // omega1: one tangent vector per point. expected >= 0: throw ps::Error when the count differs (naming what
-// was found: positions, multiplicities, the expected 2g − 2 + b, and what to try).
+// was found: positions, multiplicities, the expected 2g − 2 + b, and what to try). Default stencil k = 16:
+// with 12 a basis form of the 6,000-point double torus showed a third, spurious zero at the curved neck.
 ZeroPoints find_zeros(const pointcloud::Cloud& cloud, const Points& omega1, int expected = -1,
-                      const IndexOptions& options = {});
+                      const IndexOptions& options = IndexOptions{16});
 
 }  // namespace ps::param

@@ -1,0 +1,290 @@
+// param-topology: MLS projection, integral curves, critical points by index, the fair Morse function's
+// genus, homology loops and cuts, the torus modulus through param-core's periodic solver, zero points.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <random>
+
+#include "core/common/error.h"
+#include "core/param/homology.h"
+#include "core/param/laplacian.h"
+#include "core/param/morse.h"
+#include "core/param/operators.h"
+#include "core/param/periods.h"
+#include "core/param/trace.h"
+#include "core/param/zeros.h"
+#include "core/pointcloud/mls_projection.h"
+#include "core/pointcloud/shapes.h"
+
+using namespace ps;
+namespace shapes = ps::pointcloud::shapes;
+
+namespace {
+
+shapes::Sampling sampling(int n, std::uint64_t seed = 1) {
+  shapes::Sampling s;
+  s.n = n;
+  s.seed = seed;
+  return s;
+}
+
+double torus_distance(const Vec3& y, double R, double r) {
+  return std::abs(std::hypot(std::hypot(y.x(), y.y()) - R, y.z()) - r);
+}
+
+// Points scattered off the surface by up to `off` spacings, projected; returns (mean, max) analytic error.
+template <class Distance>
+std::pair<double, double> projection_error(const pointcloud::Cloud& c, double off, Distance dist) {
+  pointcloud::MlsProjector mls(c);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double sum = 0, worst = 0;
+  const int trials = 500;
+  for (int t = 0; t < trials; ++t) {
+    Vec3 p = c.position(rng() % c.size()) + off * c.spacing() * Vec3(u(rng), u(rng), u(rng));
+    double d = dist(mls.project(p).position);
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  return {sum / trials, worst};
+}
+
+}  // namespace
+
+// === MLS projection (Alexa et al. 2003): analytic distance to the surface after projecting.
+TEST(MlsProjection, SphereAccuracyAndNormals) {
+  auto c = shapes::sphere(1.0, sampling(3000));
+  auto [mean, worst] = projection_error(c, 1.0, [](const Vec3& y) { return std::abs(y.norm() - 1); });
+  // Spacing ≈ 0.05: the plane alone would leave ≈ h²/2 ≈ 1e-3; the quadratic fit is far below.
+  EXPECT_LT(mean, 1e-4);
+  EXPECT_LT(worst, 1e-3);
+  pointcloud::MlsProjector mls(c);
+  auto r = mls.project(Vec3(0.3, -0.2, 0.9));
+  EXPECT_NEAR(r.normal.dot(r.position.normalized()), 1.0, 1e-3);  // outward, radial
+  // Orthogonal projection: the result lies on the ray through the input.
+  EXPECT_LT((r.position.normalized() - Vec3(0.3, -0.2, 0.9).normalized()).norm(), 2e-3);
+}
+
+TEST(MlsProjection, TorusAccuracyFromFarther) {
+  auto c = shapes::torus(2.0, 1.0, sampling(4000));
+  auto [mean, worst] = projection_error(c, 3.0, [](const Vec3& y) { return torus_distance(y, 2, 1); });
+  EXPECT_LT(mean, 3e-4);
+  EXPECT_LT(worst, 3e-3);
+}
+
+TEST(MlsProjection, RejectsBadInput) {
+  auto c = shapes::sphere(1.0, sampling(500));
+  pointcloud::MlsProjector mls(c);
+  EXPECT_THROW(mls.project(Vec3(std::nan(""), 0, 0)), Error);
+  pointcloud::MlsOptions o;
+  o.k = 3;
+  EXPECT_THROW(pointcloud::MlsProjector(c, o), Error);
+}
+
+// === Integral curves: the gradient of the height z on a sphere flows along meridians to the pole.
+TEST(Trace, SphereMeridianReachesPoleOnSurface) {
+  auto c = shapes::sphere(1.0, sampling(3000));
+  std::vector<Vec3> field(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Vec3& n = c.normals()[i];
+    field[i] = Vec3::UnitZ() - n.z() * n;  // tangent part of ∇z
+  }
+  param::FieldTracer tracer(c, field);
+  std::vector<char> pole(c.size(), 0);
+  for (int q : c.tree().radius(Vec3(0, 0, 1), 0.1)) pole[std::size_t(q)] = 1;
+  param::Curve curve = tracer.trace(Vec3(1, 0, 0), +1, &pole);
+  ASSERT_EQ(curve.end, param::TraceEnd::target);
+  double off = 0;
+  for (const Vec3& p : curve.points) {
+    off = std::max(off, std::abs(p.norm() - 1));
+    EXPECT_LT(std::abs(p.y()), 0.02);  // stays on the meridian y = 0
+  }
+  EXPECT_LT(off, 1e-3);
+  // Arc length from the equator to the 0.1-ball around the pole: π/2 - 0.1 (within a step).
+  EXPECT_NEAR(curve.length, M_PI / 2 - 0.1, 0.05);
+}
+
+// === Critical points by index and the genus found from the counts.
+TEST(Morse, SphereHasNoSaddle) {
+  auto c = shapes::sphere(1.0, sampling(3000));
+  auto m = param::fair_morse_function(c);
+  EXPECT_EQ(m.genus, 0);
+  EXPECT_EQ(m.saddle_count, 0);
+  EXPECT_EQ(m.euler, 2);
+  EXPECT_EQ(m.boundaries, 0);
+}
+
+TEST(Morse, TorusHasTwoSaddlesOnTheInnerEquator) {
+  auto c = shapes::torus(2.0, 1.0, sampling(4000));
+  auto m = param::fair_morse_function(c);
+  EXPECT_EQ(m.genus, 1);
+  ASSERT_EQ(m.saddle_count, 2);
+  ASSERT_EQ(m.saddles.size(), 2u);
+  // The extremes lie on the outer equator, symmetric in z: the saddles sit on the inner equator ρ = 1.
+  for (const auto& s : m.saddles) {
+    const Vec3& p = c.position(std::size_t(s.point));
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 1.0, 0.1);
+    EXPECT_NEAR(p.z(), 0.0, 0.15);
+    EXPECT_EQ(s.index, -1);
+  }
+  // f is harmonic between 0 and 1: the maximum principle keeps it inside.
+  for (double v : m.f) {
+    EXPECT_GE(v, 0.0);
+    EXPECT_LE(v, 1.0);
+  }
+}
+
+TEST(Morse, OpenSurfacesCountBoundariesAsExtrema) {
+  auto cylinder = shapes::cylinder(1.0, 3.0, sampling(3000));
+  auto m = param::fair_morse_function(cylinder);
+  EXPECT_EQ(m.boundaries, 2);
+  EXPECT_EQ(m.saddle_count, 0);
+  EXPECT_EQ(m.genus, 0);
+  auto plate = shapes::plate(2.0, 1.0, sampling(2000));
+  auto p = param::fair_morse_function(plate);
+  EXPECT_EQ(p.boundaries, 1);
+  EXPECT_EQ(p.saddle_count, 0);
+  EXPECT_EQ(p.genus, 0);
+}
+
+TEST(Morse, TooSmallCloudIsAnError) {
+  auto c = shapes::sphere(1.0, sampling(40));
+  EXPECT_THROW(param::fair_morse_function(c), Error);
+}
+
+TEST(CriticalPoints, RingWindingOfAnalyticFields) {
+  // On the plate z = 0: the field (x, y) winds +1 around the origin, (x, -y) winds -1, a constant 0.
+  auto c = shapes::plate(2.0, 2.0, sampling(3000));
+  int centre = c.nearest(Vec3::Zero());
+  std::vector<Vec3> source(c.size()), saddle(c.size()), uniform(c.size(), Vec3(1, 0.5, 0));
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    Vec3 d = c.position(i) - c.position(std::size_t(centre));
+    source[i] = Vec3(d.x(), d.y(), 0);
+    saddle[i] = Vec3(d.x(), -d.y(), 0);
+  }
+  const double h = c.spacing();
+  EXPECT_EQ(param::ring_winding(c, source, centre, 3 * h, 5 * h).index, 1);
+  auto w = param::ring_winding(c, saddle, centre, 3 * h, 5 * h);
+  EXPECT_EQ(w.index, -1);
+  EXPECT_TRUE(w.reliable);
+  EXPECT_EQ(param::ring_winding(c, uniform, centre, 3 * h, 5 * h).index, 0);
+  // Sign changes of x·y around the origin: 4 (a saddle); of x: 2.
+  auto xy = param::sign_changes(c, 12, [&](int, int q) { return c.position(std::size_t(q)).x() * c.position(std::size_t(q)).y(); });
+  EXPECT_EQ(xy[std::size_t(centre)], 4);
+  auto lin = param::sign_changes(c, 12, [&](int p, int q) { return c.position(std::size_t(q)).x() - c.position(std::size_t(p)).x(); });
+  EXPECT_EQ(lin[std::size_t(centre)], 2);
+}
+
+// === Cuts: an analytic meridian of the torus is non-separating, a small circle on the sphere separates.
+TEST(Cut, SeparatingAndNonSeparatingLoops) {
+  auto torus = shapes::torus(2.0, 1.0, sampling(3000));
+  param::Loop meridian, longitude;
+  for (int k = 0; k < 300; ++k) {
+    double t = 2 * M_PI * k / 300;
+    meridian.points.push_back(Vec3((2 + std::cos(t)) * 0.8, (2 + std::cos(t)) * 0.6, std::sin(t)));
+    longitude.points.push_back(Vec3(3 * std::cos(t), 3 * std::sin(t), 0));
+  }
+  for (const Vec3& p : longitude.points) {
+    int q = torus.nearest(p);
+    if (longitude.nearest.empty() || longitude.nearest.back() != q) longitude.nearest.push_back(q);
+  }
+  const double band = param::cut_band(torus, 30);
+  param::Cut cut = param::cut_along(torus, meridian, band);
+  EXPECT_TRUE(param::is_non_separating(torus, cut, 12));
+  EXPECT_EQ(std::abs(param::intersection_number(longitude, cut)), 1);
+  int plus = 0, minus = 0;
+  for (auto s : cut.side) {
+    if (s > 0) ++plus;
+    if (s < 0) ++minus;
+  }
+  EXPECT_GT(plus, 50);
+  EXPECT_GT(minus, 50);
+
+  auto sphere = shapes::sphere(1.0, sampling(3000));
+  param::Loop circle;
+  for (int k = 0; k < 200; ++k) {
+    double t = 2 * M_PI * k / 200;
+    circle.points.push_back(Vec3(0.5 * std::cos(t), 0.5 * std::sin(t), std::sqrt(0.75)));
+  }
+  EXPECT_FALSE(param::is_non_separating(sphere, param::cut_along(sphere, circle, param::cut_band(sphere, 30)), 12));
+}
+
+TEST(Homology, SymplecticBasis) {
+  Eigen::MatrixXi I(4, 4);
+  I << 0, 1, 1, 0,  //
+      -1, 0, 0, 0,  //
+      -1, 0, 0, 1,  //
+      0, 0, -1, 0;
+  Eigen::MatrixXi C = param::symplectic_basis(I);
+  Eigen::MatrixXi J = Eigen::MatrixXi::Zero(4, 4);
+  J(0, 1) = J(2, 3) = 1;
+  J(1, 0) = J(3, 2) = -1;
+  EXPECT_EQ(C * I * C.transpose(), J);
+  EXPECT_EQ(std::abs(C.cast<double>().determinant()), 1.0);
+  Eigen::MatrixXi singular = Eigen::MatrixXi::Zero(2, 2);
+  EXPECT_THROW(param::symplectic_basis(singular), Error);
+}
+
+// === The whole chain on a torus of revolution: loops → cuts → param-core's periodic forms → τ; no zeros.
+TEST(Homology, TorusLoopsGiveTheModulus) {
+  auto c = shapes::torus(2.0, 1.0, sampling(5000));
+  auto lap = param::make_laplacian(c, "robust", 30);
+  param::GradientOperator grad(c, 16);
+  auto hb = param::homology_basis(c, lap, grad);
+  ASSERT_EQ(hb.genus, 1);
+  ASSERT_EQ(hb.loops.size(), 2u);
+  ASSERT_EQ(hb.cuts.size(), 2u);
+  EXPECT_EQ(std::abs(hb.intersection(0, 1)), 1);
+  EXPECT_EQ(hb.intersection(0, 1), -hb.intersection(1, 0));
+  // The periods of the dual forms are integers to within the discretization.
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(hb.loop_periods(i, j), hb.intersection(i, j), 0.03);
+  auto pm = param::period_matrix(c, hb);
+  EXPECT_GT(pm.min_imaginary_eigenvalue, 0);
+  // τ = i r/√(R² − r²) = 0.57735 i up to SL(2, Z): reduced, i √3. Measured −0.39 % at 5000 points.
+  std::complex<double> tau = param::reduce_modulus(pm.omega(0, 0));
+  EXPECT_NEAR(tau.real(), 0.0, 0.01);
+  EXPECT_NEAR(tau.imag(), std::sqrt(3.0), 0.01 * std::sqrt(3.0));
+  // A holomorphic 1-form on a torus has no zeros.
+  for (const auto& w : hb.forms) EXPECT_EQ(param::find_zeros(c, w, 0).count, 0);
+}
+
+TEST(Zeros, CountsByIndexAndNamesTheMismatch) {
+  // On the plate, ω1 = ∇(x² − y²)/2 = (x, −y) is the real part of the holomorphic z dz: one simple zero.
+  auto c = shapes::plate(2.0, 2.0, sampling(3000));
+  Points omega(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) omega[i] = Vec3(c.position(i).x(), -c.position(i).y(), 0);
+  auto z = param::find_zeros(c, omega);
+  ASSERT_EQ(z.count, 1);
+  EXPECT_LT(c.position(std::size_t(z.zeros[0].point)).norm(), 2 * c.spacing());
+  // z² dz: a double zero (ω1 = (x² − y², −2xy)), multiplicity 2 by winding.
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Vec3& p = c.position(i);
+    omega[i] = Vec3(p.x() * p.x() - p.y() * p.y(), -2 * p.x() * p.y(), 0);
+  }
+  auto z2 = param::find_zeros(c, omega);
+  ASSERT_EQ(z2.zeros.size(), 1u);
+  EXPECT_EQ(z2.zeros[0].multiplicity, 2);
+  EXPECT_THROW(param::find_zeros(c, omega, 0), Error);
+  // A source (ω1 = (x, y)) is not a zero of a holomorphic form: an error, not a count.
+  for (std::size_t i = 0; i < c.size(); ++i) omega[i] = Vec3(c.position(i).x(), c.position(i).y(), 0);
+  EXPECT_THROW(param::find_zeros(c, omega), Error);
+}
+
+// === Genus 2: 4 saddles, 4 independent loops, Riemann's relations, 2g − 2 = 2 zeros of every basis form.
+TEST(Homology, DoubleTorusPeriodMatrixAndZeros) {
+  auto c = shapes::double_torus(1.0, 0.3, sampling(6000));
+  auto lap = param::make_laplacian(c, "robust", 30);
+  param::GradientOperator grad(c, 16);
+  auto hb = param::homology_basis(c, lap, grad);
+  ASSERT_EQ(hb.genus, 2);
+  EXPECT_EQ(hb.morse.saddle_count, 4);
+  ASSERT_EQ(hb.loops.size(), 4u);
+  EXPECT_EQ(std::abs(hb.intersection.cast<double>().determinant()), 1.0);
+  auto pm = param::period_matrix(c, hb);
+  // Measured 0.5 % asymmetry at 6,000 points (0.05 % at 12,000); Im Ω positive definite.
+  EXPECT_LT(pm.asymmetry, 0.02);
+  EXPECT_GT(pm.min_imaginary_eigenvalue, 0.05);
+  for (const auto& w : hb.forms) EXPECT_EQ(param::find_zeros(c, w, 2).count, 2);
+}
