@@ -60,11 +60,13 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
       LoadEvaluation f = loads.evaluate(as, u, time, true, scale);
       as.assemble_into(u, 2, ar);
       res.assembly_seconds += ar.seconds;
-      const double fn = std::max({f.force.norm(), ar.gradient.norm(), 1e-300});
+      // Relative to the applied load (the internal force is no scale: after a wild step it is huge too).
+      const double fn = f.force.norm() > 0 ? f.force.norm() : std::max(ar.gradient.norm(), 1e-300);
       Eigen::VectorXd r = f.force - ar.gradient;
       Eigen::VectorXd req = r;
       if (lambda.size() > 0) req -= solver.G().transpose() * lambda;
       rel = req.norm() / fn;
+      log::detail("shell: load step " + std::to_string(step) + " iteration " + std::to_string(it) + " residual " + fmt_num(rel));
       if (!std::isfinite(rel))
         throw Error("solve_static: the residual is not finite at load step " + std::to_string(step) + ", iteration " +
                     std::to_string(it) + " (the model has diverged)");
@@ -82,7 +84,10 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
       ++res.iterations;
       double alpha = 1;
       if (o.line_search) {
-        // Backtrack while the residual (with the updated reactions) grows: keeps Newton inside its basin.
+        // Backtrack only when the trial state is unusable (non-finite, degenerate) or the residual grows tenfold:
+        // the first Newton step of a bending problem routinely overshoots (its linear rotation stretches the
+        // membrane) and the residual rises before quadratic convergence sets in; a strict decrease test
+        // stalled the roll-up at 30 iterations with residual 0.64 where plain Newton converges in 8.
         for (int ls = 0; ls < 8; ++ls) {
           const Eigen::VectorXd ut = u + alpha * du;
           bool ok = true;
@@ -98,7 +103,7 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
           } catch (const Error&) {
             ok = false;  // e.g. a degenerate surface at the trial point: shorten the step
           }
-          if (ok && (rt < rel || rt < o.tolerance || ls == 7)) break;
+          if (ok && (rt < 10 * rel || rt < o.tolerance || ls == 7)) break;
           alpha *= 0.5;
         }
       }

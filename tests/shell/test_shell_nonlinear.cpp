@@ -1,0 +1,71 @@
+// Geometric nonlinearity (benchmarks.md "Shell statics (geometrically nonlinear)", Sze, Liu & Lo 2004):
+// a cantilever strip rolled up by an end moment (analytic tip position) and a cantilever under end shear.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/common/log.h"
+#include "core/shell/shell.h"
+#include "tests/shell/analytic_param.h"
+
+using namespace ps;
+using namespace ps::shell;
+
+namespace {
+
+struct Strip {
+  ps::shell::testing::AnalyticShape shape;
+  std::vector<int> root, tip;
+  int tip_mid = -1;
+};
+
+Strip strip(double length, int points) {
+  Strip s{ps::shell::testing::plate(length, 1.0, points), {}, {}, -1};
+  double best = 1e9;
+  for (std::size_t i = 0; i < s.shape.cloud->size(); ++i) {
+    const Vec3& x = s.shape.cloud->position(i);
+    if (std::abs(x.x() + length / 2) < 1e-9) s.root.push_back(int(i));
+    if (std::abs(x.x() - length / 2) < 1e-9) s.tip.push_back(int(i));
+    const double d = (x - Vec3(length / 2, 0, 0)).norm();
+    if (d < best) best = d, s.tip_mid = int(i);
+  }
+  return s;
+}
+
+ShellOptions strip_options(int nodes) {
+  ShellOptions o;
+  o.material.E = 1.2e6;
+  o.material.nu = 0.0;
+  o.material.thickness = 0.1;
+  o.nonlinear = true;
+  o.discretization.target_nodes = nodes;
+  o.discretization.basis = Basis::cubic;
+  o.discretization.quadrature_order = 4;
+  return o;
+}
+
+int env_int(const char* name, int fallback) { return std::getenv(name) ? std::atoi(std::getenv(name)) : fallback; }
+
+}  // namespace
+
+TEST(ShellNonlinear, CantileverRolledUpByEndMoment) {
+  const double L = 12, EI = 100, Mmax = 2 * M_PI * EI / L;
+  const double ratio = env_int("PS_ROLL_PERCENT", 25) / 100.0;
+  const int steps = env_int("PS_ROLL_STEPS", 5);
+  if (std::getenv("PS_VERBOSE")) ps::log::set_level(ps::log::Level::verbose);
+  Strip st = strip(L, env_int("PS_ROLL_POINTS", 1500));
+  Shell s(*st.shape.cloud, st.shape.param, strip_options(env_int("PS_ROLL_NODES", 160)));
+  s.clamp(st.root);
+  // About −y: the tip curls up toward +z.
+  s.moment(st.tip, [&](double) { return Vec3(0, -ratio * Mmax, 0); });
+  const StaticResult r = s.solve_static({steps, 1e-8, 30, std::getenv("PS_NOLS") == nullptr});
+  const double phi = ratio * Mmax * L / EI;
+  const double u_ref = -(L - (L / phi) * std::sin(phi)), w_ref = (L / phi) * (1 - std::cos(phi));
+  const Vec3 d = s.displacement(st.tip_mid);
+  std::printf("roll-up M/Mmax %.2f: nodes %d u %.4f (ref %.4f) w %.4f (ref %.4f) iterations %d %.1f s\n", ratio,
+              s.info().nodes, d.x(), u_ref, d.z(), w_ref, r.iterations, r.seconds);
+  EXPECT_NEAR(d.x(), u_ref, 1e-2 * L);
+  EXPECT_NEAR(d.z(), w_ref, 1e-2 * L);
+}
