@@ -61,10 +61,9 @@ GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int or
     if (!(ldlt.info() == Eigen::Success && ldlt.rcond() > 1e-9))
       throw Error("gradient: the neighbourhood of point " + std::to_string(i) + " cannot carry a quadratic fit (its " +
                   std::to_string(k) + " neighbours are too few or too flat); use more neighbours or resample the cloud");
-    for (int a = 0; a < k; ++a) {
-      const Vec5 c = ldlt.solve(w[a] * b[a]);
-      coef_[i * std::size_t(k) + a] = Eigen::Vector2d(c[0], c[1]) / h;
-    }
+    // Rows 0-1 of Q⁻¹ (Q is symmetric: its columns 0-1), then each coefficient is a 2×5 product.
+    const Eigen::Matrix<double, 5, 2> R = ldlt.solve(Eigen::Matrix<double, 5, 2>::Identity());
+    for (int a = 0; a < k; ++a) coef_[i * std::size_t(k) + a] = (w[a] / h) * (R.transpose() * b[a]);
   }
 }
 
