@@ -81,9 +81,6 @@ WeightValue spline_weight(Weight weight, double r) {
 
 namespace {
 
-constexpr int kMaxM = 10;
-using MatM = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxM, kMaxM>;
-using VecM = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxM, 1>;
 
 // Monomials of the scaled, shifted coordinates (ξ, η), in the order 1, ξ, η, ξ², ξη, η², ξ³, ξ²η, ξη², η³.
 inline void monomials(int m, double x, double y, double* p) {
@@ -103,18 +100,21 @@ inline void monomials(int m, double x, double y, double* p) {
   }
 }
 
+template <int M>
 struct Scratch {
-  Eigen::MatrixXd P;                       // m × n basis at the nodes
+  Eigen::Matrix<double, M, Eigen::Dynamic> P;   // basis at the nodes, one column per active node
   Eigen::VectorXd w, w1, w2, w11, w12, w22;
   std::vector<int> index;
 };
 
-}  // namespace
-
-MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vector<SupportNode>& candidates,
-                    ShapeValues& out, int derivatives) {
-  const int m = basis_size(options.basis);
-  thread_local Scratch s;
+// The kernel for a basis of M monomials: fixed-size moment matrix and factorization (M = 3, 6, 10).
+template <int M>
+MlsStatus mls_shape_fixed(const MlsOptions& options, const Vec2& theta, const std::vector<SupportNode>& candidates,
+                          ShapeValues& out, int derivatives) {
+  using MatM = Eigen::Matrix<double, M, M>;
+  using VecM = Eigen::Matrix<double, M, 1>;
+  constexpr int m = M;
+  thread_local Scratch<M> s;
   const int nc = int(candidates.size());
   s.index.clear();
   s.w.resize(nc);
@@ -181,7 +181,7 @@ MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vec
     monomials(m, d.x(), d.y(), s.P.col(k).data());
   }
   const auto w = s.w.head(n);
-  MatM A = s.P * w.asDiagonal() * s.P.transpose();
+  const MatM A = s.P * w.asDiagonal() * s.P.transpose();
   Eigen::LLT<MatM> llt(A);
   status.rcond = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
   if (!(status.rcond >= options.min_rcond)) {
@@ -190,7 +190,7 @@ MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vec
   }
 
   // p and its derivatives at θ itself (ξ = η = 0) for the scaled basis.
-  VecM p = VecM::Zero(m);
+  VecM p = VecM::Zero();
   p[0] = 1;
   VecM gamma = llt.solve(p);
   Eigen::VectorXd c = s.P.transpose() * gamma;   // pᵀA⁻¹p_I
@@ -207,7 +207,7 @@ MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vec
     return status;
   }
   const auto w1 = s.w1.head(n), w2 = s.w2.head(n);
-  VecM p1 = VecM::Zero(m), p2 = VecM::Zero(m);
+  VecM p1 = VecM::Zero(), p2 = VecM::Zero();
   p1[1] = inv;
   p2[2] = inv;
   // A γ,i = p,i − A,i γ with A,i γ = P (w,i ∘ c).
@@ -223,7 +223,7 @@ MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vec
     return status;
   }
   const auto w11 = s.w11.head(n), w12 = s.w12.head(n), w22 = s.w22.head(n);
-  VecM p11 = VecM::Zero(m), p12 = VecM::Zero(m), p22 = VecM::Zero(m);
+  VecM p11 = VecM::Zero(), p12 = VecM::Zero(), p22 = VecM::Zero();
   if (m > 3) {
     p11[3] = 2 * inv * inv;
     p12[4] = inv * inv;
@@ -238,6 +238,17 @@ MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vec
   out.N22 = c22.cwiseProduct(w) + 2 * c2.cwiseProduct(w2) + c.cwiseProduct(w22);
   out.N12 = c12.cwiseProduct(w) + c1.cwiseProduct(w2) + c2.cwiseProduct(w1) + c.cwiseProduct(w12);
   return status;
+}
+
+}  // namespace
+
+MlsStatus mls_shape(const MlsOptions& options, const Vec2& theta, const std::vector<SupportNode>& candidates,
+                    ShapeValues& out, int derivatives) {
+  switch (options.basis) {
+    case Basis::linear: return mls_shape_fixed<3>(options, theta, candidates, out, derivatives);
+    case Basis::cubic: return mls_shape_fixed<10>(options, theta, candidates, out, derivatives);
+    default: return mls_shape_fixed<6>(options, theta, candidates, out, derivatives);
+  }
 }
 
 }  // namespace ps::shell
