@@ -1,9 +1,10 @@
 -- Benchmark (not a test): time of each point-cloud stage on the bunny and on a 200,000-point torus.
 --   build/app/pointshell bench/pointcloud_timings.lua build/test-data/data/meshes/bunny00.off
+-- Prints wall-clock and process CPU seconds: on a shared machine the CPU figure is the comparable one.
 local function timed(label, f)
-  local t0 = ps.clock()
+  local t0, c0 = ps.clock(), os.clock()
   local r = f()
-  print(string.format("  %-34s %8.3f s", label, ps.clock() - t0))
+  print(string.format("  %-34s %8.3f s wall %8.3f s cpu", label, ps.clock() - t0, os.clock() - c0))
   return r
 end
 
