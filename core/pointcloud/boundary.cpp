@@ -118,10 +118,10 @@ bool gap_closed_farther(const Points& pts, const std::vector<Vec3>& outward, con
   return false;
 }
 
-// Whether j lies along the boundary direction at i or at j (within 60°), not across it.
+// Whether j lies along the boundary direction at i or at j (within 72°), not across it.
 bool along(const Points& pts, const std::vector<Vec3>& ahead, std::size_t i, std::size_t j) {
   Vec3 d = (pts[j] - pts[i]).normalized();
-  return std::abs(d.dot(ahead[i])) > 0.5 || std::abs(d.dot(ahead[j])) > 0.5;
+  return std::abs(d.dot(ahead[i])) > 0.3 || std::abs(d.dot(ahead[j])) > 0.3;
 }
 
 // A boundary is a closed curve: walking it returns next to the start, and it is longer than a few

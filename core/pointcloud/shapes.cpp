@@ -40,7 +40,7 @@ Cloud generate(const Surface& surf, const Sampling& s) {
   Points cand;
   for (const auto& [curve, length] : surf.boundary) {
     int m = std::max(3, int(std::lround(length / h)));
-    for (int i = 0; i < m; ++i) cand.push_back(curve((i + 0.5) / m));
+    for (int i = 0; i < m; ++i) cand.push_back(curve(double(i) / m));
   }
   std::size_t fixed = cand.size();
   require(fixed < std::size_t(s.n) / 2, "too few points for the boundary of this shape: increase n");
@@ -119,20 +119,10 @@ Cloud plate(double width, double height, const Sampling& s) {
   double a = width / 2, b = height / 2;
   f.sample = [=](Rng& g) { return Vec3(uniform(g, -a, a), uniform(g, -b, b), 0); };
   f.normal = [](const Vec3&) { return Vec3(0, 0, 1); };
-  // The perimeter as one closed curve, corners included.
-  double per = 2 * (width + height);
-  f.boundary.emplace_back(
-      [=](double t) {
-        double d = t * per;
-        if (d < width) return Vec3(-a + d, -b, 0);
-        d -= width;
-        if (d < height) return Vec3(a, -b + d, 0);
-        d -= height;
-        if (d < width) return Vec3(a - d, b, 0);
-        d -= width;
-        return Vec3(-a, b - d, 0);
-      },
-      per);
+  // Each edge starts at a corner, so the four corners are samples.
+  const Vec3 c0(-a, -b, 0), c1(a, -b, 0), c2(a, b, 0), c3(-a, b, 0);
+  for (auto [p, q] : {std::pair{c0, c1}, std::pair{c1, c2}, std::pair{c2, c3}, std::pair{c3, c0}})
+    f.boundary.emplace_back([p = p, q = q](double t) { return Vec3(p + t * (q - p)); }, (q - p).norm());
   return generate(f, s);
 }
 
@@ -170,19 +160,12 @@ Cloud cylindrical_panel(double radius, double length, double angle_deg, const Sa
   f.area = 2 * half * radius * length;
   f.sample = [=](Rng& g) { return at(uniform(g, -L2, L2), uniform(g, -half, half)); };
   f.normal = [](const Vec3& p) { return Vec3(Vec3(0, p.y(), p.z()).normalized()); };
-  double arc = 2 * half * radius, per = 2 * (length + arc);
-  f.boundary.emplace_back(
-      [=](double t) {
-        double d = t * per;
-        if (d < length) return at(-L2 + d, -half);
-        d -= length;
-        if (d < arc) return at(L2, -half + d / radius);
-        d -= arc;
-        if (d < length) return at(L2 - d, half);
-        d -= length;
-        return at(-L2, half - d / radius);
-      },
-      per);
+  // Two straight edges and two arcs, each starting at a corner.
+  double arc = 2 * half * radius;
+  f.boundary.emplace_back([=](double t) { return at(-L2 + t * length, -half); }, length);
+  f.boundary.emplace_back([=](double t) { return at(L2, -half + t * 2 * half); }, arc);
+  f.boundary.emplace_back([=](double t) { return at(L2 - t * length, half); }, length);
+  f.boundary.emplace_back([=](double t) { return at(-L2, half - t * 2 * half); }, arc);
   return generate(f, s);
 }
 

@@ -52,10 +52,10 @@ TEST(Shapes, PlateHasItsCornersAndEdges) {
     EXPECT_LE(std::abs(x.x()), 1.0);
     EXPECT_LE(std::abs(x.y()), 0.5);
     on_edge += std::abs(std::abs(x.x()) - 1) < 1e-12 || std::abs(std::abs(x.y()) - 0.5) < 1e-12;
-    corner = corner || (std::abs(std::abs(x.x()) - 1) < 0.02 && std::abs(std::abs(x.y()) - 0.5) < 0.02);
+    corner = corner || (std::abs(x.x()) == 1.0 && std::abs(x.y()) == 0.5);
   }
   EXPECT_GT(on_edge, 100);
-  EXPECT_TRUE(corner);
+  EXPECT_TRUE(corner);  // the corners themselves are samples
   EXPECT_LT(spacing_variation(p), 0.2);
 }
 
