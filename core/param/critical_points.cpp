@@ -68,17 +68,23 @@ std::vector<int> sign_changes(const pointcloud::Cloud& cloud, int k,
 Winding ring_winding(const pointcloud::Cloud& cloud, const std::vector<Vec3>& field, int center, double r_in,
                      double r_out) {
   const Points& x = cloud.positions();
+  const Points& normals = cloud.normals();
   const auto& f = cloud.frames()[std::size_t(center)];
   const Vec3& c = x[std::size_t(center)];
   std::vector<int> near = cloud.tree().radius(c, r_out);
-  std::vector<std::pair<double, double>> ring;  // (position angle, field angle)
+  // Each ring point's field angle is measured against the radial direction in the point's own tangent
+  // plane (intrinsic: no error from the tilt of the tangent planes around a curved ring); the radial
+  // direction itself turns once around a disk, so the winding is 1 + the turns of (field − radial).
+  std::vector<std::pair<double, double>> ring;  // (position angle at the centre, field angle − radial angle)
   ring.reserve(near.size());
   bool zero_field = false;
   for (int q : near) {
     Vec3 d = x[std::size_t(q)] - c;
     if (d.norm() < r_in) continue;
+    const Vec3& n = normals[std::size_t(q)];
+    Vec3 radial = d - d.dot(n) * n;
     const Vec3& v = field[std::size_t(q)];
-    double a = v.dot(f.t1), b = v.dot(f.t2);
+    double a = v.dot(radial), b = v.dot(n.cross(radial));
     if (a == 0 && b == 0) zero_field = true;
     ring.push_back({std::atan2(d.dot(f.t2), d.dot(f.t1)), std::atan2(b, a)});
   }
@@ -95,7 +101,7 @@ Winding ring_winding(const pointcloud::Cloud& cloud, const std::vector<Vec3>& fi
     if (j + 1 == ring.size()) g += 2 * M_PI;
     gap = std::max(gap, g);
   }
-  w.turns = total / (2 * M_PI);
+  w.turns = 1 + total / (2 * M_PI);
   w.index = int(std::lround(w.turns));
   w.max_gap = gap;
   w.reliable = !zero_field && gap < M_PI / 2 && std::abs(w.turns - w.index) < 0.25;

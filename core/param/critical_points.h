@@ -34,8 +34,9 @@ struct Winding {
   bool reliable = false; // enough ring points, no gap above π/2, turns close to an integer
 };
 
-// Winding number of `field` along the ring of cloud points at distance [r_in, r_out] from `center`,
-// measured in the tangent plane of `center`.
+// Winding number of `field` along the ring of cloud points at distance [r_in, r_out] from `center`
+// (ordered by angle in the tangent plane of `center`; each field vector measured against the radial
+// direction in its own point's tangent plane, so curved rings are measured intrinsically).
 Winding ring_winding(const pointcloud::Cloud& cloud, const std::vector<Vec3>& field, int center, double r_in,
                      double r_out);
 
