@@ -379,6 +379,28 @@ bool Quadtree::balanced() const {
   return true;
 }
 
+int Quadtree::refine_around(int patch, const Vec2& theta, double radius, double size) {
+  require(patch >= 0 && patch < int(grids_.size()), "shell: refine in patch " + std::to_string(patch) +
+                                                         " (the tree has " + std::to_string(grids_.size()) + " patches)");
+  require(radius >= 0 && size > 0 && theta.allFinite(), "shell: refine needs a finite θ, radius ≥ 0 and size > 0");
+  const Eigen::AlignedBox2d region(theta - Vec2::Constant(radius), theta + Vec2::Constant(radius));
+  int splits = 0;
+  for (bool again = true; again;) {
+    again = false;
+    for (int c = 0; c < int(cells_.size()); ++c) {
+      const Cell& cell = cells_[std::size_t(c)];
+      if (!cell.leaf() || cell.patch != patch || cell.level >= max_level_ || cell.size.maxCoeff() <= size) continue;
+      const Eigen::AlignedBox2d box(cell.lo, cell.lo + cell.size);
+      if (!box.intersects(region)) continue;
+      split_one(c);
+      ++splits;
+      again = true;
+    }
+  }
+  if (splits > 0) balance();
+  return splits;
+}
+
 std::vector<int> Quadtree::split(int cell) {
   require(cell >= 0 && cell < int(cells_.size()), "shell: split of cell " + std::to_string(cell) +
                                                       " (the quadtree has " + std::to_string(cells_.size()) +

@@ -55,6 +55,10 @@ class Quadtree {
   // Splits a leaf into four and restores the 2:1 balance (may split neighbours too).
   // Returns the cells that were split.
   std::vector<int> split(int cell);
+  // Local refinement (point loads, crack tips): splits every leaf of the patch that meets the square of
+  // half side `radius` around θ until its larger side is at most `size` (parameter units), keeping 2:1.
+  // Returns how many leaves were split.
+  int refine_around(int patch, const Vec2& theta, double radius, double size);
   // Splits leaves until every pair of edge neighbours differs by at most one level.
   void balance();
   // Whether the tree is 2:1 balanced (for tests).

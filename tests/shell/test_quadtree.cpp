@@ -161,6 +161,23 @@ TEST(Quadtree, BalanceCrossesSeams) {
   EXPECT_TRUE(across);
 }
 
+// Local refinement around a point (a point load): cells there reach the requested size, the tree stays
+// balanced, and far cells are untouched.
+TEST(Quadtree, RefineAroundAPoint) {
+  auto s = testing::open_cylinder(1, 2, 3000);
+  Quadtree t = build(s.param, 0, 0.25);
+  const int before = t.leaf_count();
+  const Vec2 load(3.0, 0.0);
+  EXPECT_GT(t.refine_around(0, load, 0.1, 0.25 / 8), 0);
+  EXPECT_TRUE(t.balanced());
+  EXPECT_LE(t.cell(t.locate(0, load)).size.maxCoeff(), 0.25 / 8 + 1e-12);
+  EXPECT_LE(t.cell(t.locate(0, load + Vec2(0.09, -0.09))).size.maxCoeff(), 0.25 / 8 + 1e-12);
+  EXPECT_EQ(t.cell(t.locate(0, Vec2(0.2, 0.8))).level, 0);   // far away
+  EXPECT_GT(t.leaf_count(), before + 30);
+  EXPECT_EQ(t.refine_around(0, load, 0.1, 0.25 / 8), 0);   // already fine enough
+  EXPECT_THROW(t.refine_around(2, load, 0.1, 0.1), Error);
+}
+
 TEST(Quadtree, BadInputIsAClearError) {
   auto s = testing::plate(1, 1, 500);
   param::Parameterization p = s.param;
