@@ -38,6 +38,8 @@ class Loads {
   void moment(const std::vector<ShapeValues>& at, const std::vector<Vec3>& reference, VecSchedule total);
 
   bool empty() const;
+  // All loads derive from a potential −work(u) (no follower pressure): Newton can line-search on energy.
+  bool conservative() const { return pressures_.empty(); }
   // f_ext at displacement u and time t; `tangent` adds ∂f/∂u (nonlinear follower loads only).
   // `scale` multiplies every load (the load factor of static load steps).
   LoadEvaluation evaluate(const Assembler& a, const Eigen::VectorXd& u, double t, bool tangent, double scale = 1) const;

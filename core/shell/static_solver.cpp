@@ -52,8 +52,21 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
 
   Progress progress("static load steps", std::size_t(o.steps));
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(solver.G().rows());
+  Eigen::VectorXd previous = u;  // equilibrium of the previous load step
   for (int step = 1; step <= o.steps; ++step) {
     const double scale = double(step) / o.steps;
+    if (step > 1) {
+      // Secant predictor: the load path is smooth, so extrapolating the last increment starts Newton close to
+      // the next equilibrium (kept only if it is a usable state).
+      const Eigen::VectorXd guess = 2 * u - previous;
+      previous = u;
+      try {
+        as.assemble(guess, 0);
+        u = guess;
+        loads.accept(as, u);
+      } catch (const Error&) {
+      }
+    }
     bool converged = false;
     double rel = 0;
     for (int it = 0; it < o.max_iterations; ++it) {
@@ -83,7 +96,27 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
       const Eigen::VectorXd mu = solver.multipliers();
       ++res.iterations;
       double alpha = 1;
-      if (o.line_search) {
+      if (o.line_search && loads.conservative()) {
+        // Conservative loads: backtrack on the total potential Π = E − W (Armijo). A residual-norm rule lets the
+        // overshooting first steps of a bending problem oscillate (the roll-up took ~22 iterations per step).
+        const AssemblyResult e0 = as.assemble(u, 0);
+        const double pi0 = e0.membrane + e0.bending - loads.work(as, u, time, scale);
+        const double slope = -r.dot(du);
+        for (int ls = 0; ls < 12; ++ls) {
+          const Eigen::VectorXd ut = u + alpha * du;
+          bool ok = true;
+          double pit = 0;
+          try {
+            const AssemblyResult et = as.assemble(ut, 0);
+            pit = et.membrane + et.bending - loads.work(as, ut, time, scale);
+            ok = std::isfinite(pit);
+          } catch (const Error&) {
+            ok = false;
+          }
+          if (ok && (pit <= pi0 + 1e-4 * alpha * slope || slope >= 0)) break;
+          alpha *= 0.5;
+        }
+      } else if (o.line_search) {
         // Backtrack only when the trial state is unusable (non-finite, degenerate) or the residual grows tenfold:
         // the first Newton step of a bending problem routinely overshoots (its linear rotation stretches the
         // membrane) and the residual rises before quadratic convergence sets in; a strict decrease test

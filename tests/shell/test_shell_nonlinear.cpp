@@ -69,3 +69,28 @@ TEST(ShellNonlinear, CantileverRolledUpByEndMoment) {
   EXPECT_NEAR(d.x(), u_ref, 1e-2 * L);
   EXPECT_NEAR(d.z(), w_ref, 1e-2 * L);
 }
+
+TEST(ShellNonlinear, LoadTangentsMatchFiniteDifferences) {
+  // Edge couple and follower pressure: ∂f_ext/∂u against central differences at a deformed state.
+  Strip st = strip(4.0, 600);
+  Shell s(*st.shape.cloud, st.shape.param, strip_options(60));
+  s.moment(st.tip, [](double) { return Vec3(0, -3.0, 0); });
+  s.pressure([](double) { return 2.0; });
+  const Assembler& as = s.assembler();
+  Eigen::VectorXd u(as.dofs());
+  for (int i = 0; i < u.size(); ++i) u[i] = 0.05 * std::sin(0.7 * i + 0.3);
+  const LoadEvaluation f = s.loads().evaluate(as, u, 0, true);
+  ASSERT_TRUE(f.has_tangent);
+  const Eigen::MatrixXd T = Eigen::MatrixXd(f.tangent);
+  const double h = 1e-6;
+  double err = 0;
+  for (int j = 0; j < u.size(); ++j) {
+    Eigen::VectorXd up = u, um = u;
+    up[j] += h;
+    um[j] -= h;
+    const Eigen::VectorXd col = (s.loads().evaluate(as, up, 0, false).force - s.loads().evaluate(as, um, 0, false).force) / (2 * h);
+    err = std::max(err, (col - T.col(j)).norm());
+  }
+  EXPECT_LT(err, 1e-6 * T.norm());
+  EXPECT_GT(T.norm(), 0);
+}
