@@ -94,3 +94,18 @@ TEST(ShellNonlinear, LoadTangentsMatchFiniteDifferences) {
   EXPECT_LT(err, 1e-6 * T.norm());
   EXPECT_GT(T.norm(), 0);
 }
+
+TEST(ShellNonlinear, CantileverUnderEndShear) {
+  // Sze et al. §3.1: L = 10, width 1, h = 0.1, E = 1.2e6, ν = 0, P_max = 4 (dead load on the tip edge).
+  const double L = 10, Pmax = 4;
+  Strip st = strip(L, env_int("PS_SHEAR_POINTS", 1300));
+  Shell s(*st.shape.cloud, st.shape.param, strip_options(env_int("PS_SHEAR_NODES", 140)));
+  s.clamp(st.root);
+  s.force(st.tip, [&](double) { return Vec3(0, 0, Pmax); });
+  const StaticResult r = s.solve_static({env_int("PS_SHEAR_STEPS", 6), 1e-8, 30, true});
+  const Vec3 d = s.displacement(st.tip_mid);
+  std::printf("end shear P = Pmax: nodes %d -u %.4f (ref 3.286) w %.4f (ref 6.698) iterations %d %.1f s\n",
+              s.info().nodes, -d.x(), d.z(), r.iterations, r.seconds);
+  EXPECT_NEAR(-d.x(), 3.286, 1e-2 * 3.286);
+  EXPECT_NEAR(d.z(), 6.698, 1e-2 * 6.698);
+}
