@@ -7,6 +7,7 @@
 #include "scripting/lua_runtime.h"
 #include "scripting/module.h"
 #include "scripting/param_object.h"
+#include "scripting/scene_source.h"
 
 namespace ps::lua {
 
@@ -392,9 +393,48 @@ int l_tostring(lua_State* L) {
   return 1;
 }
 
+// ps.render(s, ...): the deformed points coloured by stress or displacement, or the parameter domain with
+// the simulation nodes and their supports.
+render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
+  auto& obj = check_object<ShellObject>(L, idx, kShell, "object");
+  if (!obj.shell) throw ArgError("object is not a valid Shell");
+  const Shell& sh = *obj.shell;
+  render::Scene scene;
+  if (req.view == render::View::domain) {
+    const auto& par = *obj.param;
+    for (std::size_t i = 0; i < par.theta.size(); ++i) scene.points.positions.emplace_back(par.theta[i].x(), par.theta[i].y(), 0);
+    std::vector<double> patch(par.patch.begin(), par.patch.end());
+    scene.points.add_scalar("patch", patch);
+    scene.points.add_vectors("position", obj.cloud->positions());
+    for (const auto& pt : par.patches) scene.patch_rects.push_back(pt.domain);
+    for (const auto& n : sh.discretization().nodes) {
+      scene.nodes.emplace_back(n.theta.x(), n.theta.y(), 0);
+      scene.supports.emplace_back(n.theta - n.half_width, n.theta + n.half_width);
+    }
+    scene.default_color = "patch";
+  } else {
+    const bool stress = req.color.empty() || req.color == "max_principal_stress" || req.color == "membrane" ||
+                        req.color == "bending" || req.color == "principal_direction";
+    if (stress) {
+      scene.points = sh.point_data();
+    } else {
+      Points disp(sh.point_count());
+      for (std::size_t i = 0; i < disp.size(); ++i) {
+        disp[i] = sh.displacement(int(i));
+        scene.points.positions.push_back(sh.position(int(i)));
+      }
+      scene.points.add_vectors("displacement", disp);
+    }
+    scene.default_color = "max_principal_stress";
+  }
+  scene.title = "Shell";
+  return scene;
+}
+
 }  // namespace
 
 void open_shell(lua_State* L) {
+  register_scene_source(kShell, shell_scene);
   static const luaL_Reg methods[] = {{"info", l_info},
                                      {"fix", l_fix},
                                      {"clamp", l_clamp},

@@ -30,3 +30,6 @@ local e = s:energy()
 -- Clapeyron: the strain energy is half the work of the load at equilibrium.
 assert(math.abs(e.membrane + e.bending - 0.5 * e.external) < 1e-6 * e.external, "energy balance")
 s:export("plate.vtp")
+-- The deformed plate coloured by the largest principal face stress, and the parameter domain with the nodes.
+ps.render(s, {file = "plate_stress.png", width = 800, height = 600, title = "SS plate: max principal stress"})
+ps.render(s, {file = "plate_domain.png", view = "domain", width = 600, height = 600})
