@@ -71,7 +71,26 @@ Winding ring_winding(const pointcloud::Cloud& cloud, const std::vector<Vec3>& fi
   const Points& normals = cloud.normals();
   const auto& f = cloud.frames()[std::size_t(center)];
   const Vec3& c = x[std::size_t(center)];
-  std::vector<int> near = cloud.tree().radius(c, r_out);
+  // The ball around the centre as reached through the neighbour graph: points of another sheet that come
+  // within r_out in space (the strands of a knot, two sides of a thin part) are not on the ring.
+  std::vector<int> near;
+  {
+    const auto& nb = cloud.neighbours(12);
+    std::vector<int> stack{center};
+    std::vector<int> seen{center};
+    while (!stack.empty()) {
+      int p = stack.back();
+      stack.pop_back();
+      near.push_back(p);
+      const int* q = nb.of(std::size_t(p));
+      for (int j = 0; j < nb.k; ++j) {
+        if ((x[std::size_t(q[j])] - c).norm() > r_out) continue;
+        if (std::find(seen.begin(), seen.end(), q[j]) != seen.end()) continue;
+        seen.push_back(q[j]);
+        stack.push_back(q[j]);
+      }
+    }
+  }
   // Each ring point's field angle is measured against the radial direction in the point's own tangent
   // plane (intrinsic: no error from the tilt of the tangent planes around a curved ring); the radial
   // direction itself turns once around a disk, so the winding is 1 + the turns of (field − radial).
