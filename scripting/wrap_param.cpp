@@ -8,6 +8,7 @@
 #include "scripting/lua_runtime.h"
 #include "scripting/module.h"
 #include "scripting/param_object.h"
+#include "scripting/scene_source.h"
 
 namespace ps::lua {
 
@@ -186,9 +187,43 @@ int p_cloud(lua_State* L) {
     return 1;
   });
 }
+// ps.render(p, {view = "surface" | "domain"}): the cloud with θ (checkerboard by default), or the
+// parameter plane with the patch rectangles, seams and zeros (render-interface.md).
+render::Scene param_scene(lua_State* L, int idx, const SceneRequest& req) {
+  const ParamObject& obj = check_object<ParamObject>(L, idx, kParamType, "object");
+  const param::Parameterization& p = *obj.param;
+  render::Scene s;
+  if (req.view == render::View::domain) {
+    s.points.positions.reserve(p.theta.size());
+    for (const Vec2& t : p.theta) s.points.positions.emplace_back(t.x(), t.y(), 0);
+    s.points.add_scalar("patch", std::vector<double>(p.patch.begin(), p.patch.end()));
+    s.points.add_scalar("lambda", p.lambda);
+    s.points.add_vectors("position", obj.cloud->positions());
+    for (const auto& patch : p.patches) s.patch_rects.push_back(patch.domain);
+    for (int z : p.zeros) s.zeros.emplace_back(p.theta[std::size_t(z)].x(), p.theta[std::size_t(z)].y(), 0);
+    for (std::size_t k = 0; k < p.seams.size(); ++k) {
+      const param::Seam& seam = p.seams[k];
+      const auto& box = p.patches[std::size_t(seam.patch_a)].domain;
+      io::Polyline line;
+      line.tag = int(k);
+      const bool along_theta1 = seam.side_a >= 2;  // sides 2, 3: θ2 = const, the glued interval runs along θ1
+      const double at = seam.side_a == 0 ? box.min().x() : seam.side_a == 1 ? box.max().x()
+                       : seam.side_a == 2 ? box.min().y() : box.max().y();
+      line.points = {along_theta1 ? Vec3(seam.from, at, 0) : Vec3(at, seam.from, 0),
+                     along_theta1 ? Vec3(seam.to, at, 0) : Vec3(at, seam.to, 0)};
+      s.seams.push_back(line);
+    }
+  } else {
+    s.points = param::param_point_data(*obj.cloud, p);
+  }
+  s.default_color = "checkerboard";
+  s.title = "genus " + std::to_string(p.genus) + ", " + std::to_string(p.boundaries) + " boundaries";
+  return s;
+}
 }  // namespace
 
 void open_param(lua_State* L) {
+  register_scene_source(kParamType, param_scene);
   static const luaL_Reg methods[] = {{"info", p_info},
                                      {"theta", p_theta},
                                      {"conformal_factor", p_conformal_factor},
