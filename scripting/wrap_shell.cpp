@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/io/pvd.h"
 #include "core/shell/shell.h"
 #include "scripting/lua_runtime.h"
 #include "scripting/module.h"
@@ -293,7 +294,7 @@ int l_run(lua_State* L) {
   return guarded(L, "Shell:run", [&] {
     check_max_args(L, 2);
     Shell& s = self(L);
-    Options opt(L, 2, {"dt", "steps", "integrator", "on_frame"});
+    Options opt(L, 2, {"dt", "steps", "integrator", "on_frame", "series", "every"});
     shell::RunOptions o;
     o.dt = opt.number("dt", o.dt);
     o.steps = int(opt.integer("steps", o.steps));
@@ -316,7 +317,21 @@ int l_run(lua_State* L) {
     } else if (t != LUA_TNIL) {
       throw ArgError("option 'on_frame' must be a function");
     }
-    const shell::RunReport r = s.run(o, cb);
+    // A .pvd time series for ParaView: the initial state, then every `every`-th frame.
+    std::unique_ptr<io::PvdWriter> series;
+    const int every = int(opt.integer("every", 1));
+    if (every < 1) throw ArgError("option every must be at least 1");
+    if (opt.has("series")) {
+      series = std::make_unique<io::PvdWriter>(opt.string("series", ""));
+      series->add(s.time(), s.point_data());
+    }
+    std::function<bool(int, double)> frame = cb;
+    if (series)
+      frame = [&](int index, double time) {
+        if (index % every == 0) series->add(time, s.point_data());
+        return cb ? cb(index, time) : true;
+      };
+    const shell::RunReport r = s.run(o, frame);
     lua_pop(L, 1);
     lua_newtable(L);
     set_field(L, "steps", r.steps);

@@ -47,3 +47,8 @@ pointshell_cli_test(save_keeps_old_file EXIT 1 STDERR "cannot save points as 'st
 # Every bound Lua function has its entry in docs/API.md.
 pointshell_cli_test(api_documented EXIT 0 STDOUT "bound functions are documented" ARGS ${S}/api_documented.lua)
 set_property(TEST cli.api_documented APPEND PROPERTY ENVIRONMENT "POINTSHELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# A 100-frame run writes a .pvd series that loads back (needs the shell stage).
+if(TARGET ps_shell)
+  pointshell_cli_test(run_series EXIT 0 STDOUT "series: 101 frames" ARGS ${S}/run_series.lua)
+endif()
