@@ -1,0 +1,48 @@
+-- Makes the README's gallery (docs/gallery/*.png) with the project's own pipeline:
+--   build/app/pointshell docs/gallery/make_gallery.lua build/test-data/data/meshes/bunny00.off docs/gallery
+local bunny_path = assert(ps.args[1], "usage: make_gallery.lua bunny00.off OUTDIR")
+local out = ps.args[2] or "gallery"
+
+-- 1. The bunny opened at the two ear tips and the bottom (paper Fig. 4), parameterized, checkerboard.
+local bunny = ps.load(bunny_path)
+local b = bunny:bounds()
+local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
+local function highest(c, away)
+  local best, by = nil, -math.huge
+  for i = 1, c:count() do
+    local p = c:position(i)
+    local far = not away or math.sqrt((p[1] - away[1]) ^ 2 + (p[2] - away[2]) ^ 2 + (p[3] - away[3]) ^ 2) > 0.2 * size
+    if far and p[2] > by then best, by = p, p[2] end
+  end
+  return best
+end
+local ear1 = highest(bunny)
+local ear2 = highest(bunny, ear1)
+local opened = bunny:cut_hole(ear1, 0.04 * size):cut_hole(ear2, 0.04 * size)
+opened = opened:cut_hole(opened:position(opened:nearest{(b.min[1] + b.max[1]) / 2, b.min[2], (b.min[3] + b.max[3]) / 2}), 0.08 * size)
+local p = ps.parameterize(opened)
+local info = p:info()
+print(string.format("bunny: genus %d, %d boundaries, %d forms, %.2f s", info.genus, info.boundaries, info.forms, info.seconds))
+ps.render(p, {file = out .. "/bunny_checkerboard.png", width = 900, height = 700, color = "checkerboard",
+              title = "bunny opened at the ears and the bottom: global conformal parameterization"})
+ps.render(p, {file = out .. "/bunny_domain.png", width = 900, height = 700, view = "domain", color = "lambda",
+              title = "bunny: parameter domain coloured by the conformal factor"})
+
+-- 2. A torus: the checkerboard of its conformal parameterization.
+local torus = ps.parameterize(ps.shapes.torus{n = 20000})
+ps.render(torus, {file = out .. "/torus_checkerboard.png", width = 900, height = 700, color = "checkerboard",
+                  title = "torus: conformal checkerboard"})
+
+-- 3. A shell, when the shell stage is built: a clamped plate under a corner load, coloured by stress.
+if ps.shell then
+  local c = ps.shapes.plate{width = 1, height = 1, n = 3000}
+  local s = ps.shell(ps.parameterize(c), {E = 1e7, nu = 0.3, thickness = 0.01, nodes = 300})
+  s:clamp(c:select(function(x) return x < -0.5 + 1e-9 end))
+  s:force(c:select_sphere({0.5, 0.5, 0}, 0.05), {0, 0, -0.5})
+  s:solve_static{}
+  ps.render(s, {file = out .. "/plate_stress.png", width = 900, height = 700, color = "max_principal_stress",
+                title = "clamped plate under a corner load: max principal stress"})
+  ps.render(s, {file = out .. "/plate_domain.png", width = 900, height = 700, view = "domain",
+                title = "plate: parameter domain with simulation nodes"})
+end
+print("wrote " .. out)
