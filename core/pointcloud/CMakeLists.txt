@@ -5,6 +5,7 @@ add_library(ps_pointcloud STATIC
   boundary.cpp
   sampling.cpp
   shapes.cpp
-  selection.cpp)
+  selection.cpp
+  mls_projection.cpp)
 target_include_directories(ps_pointcloud SYSTEM PUBLIC ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(ps_pointcloud PUBLIC ps_common ps_io PRIVATE pointshell_warnings)
