@@ -120,7 +120,7 @@ TEST(ReferenceSurface, CloudPointsInterpolateNodalMotion) {
 TEST(ReferenceSurface, TooSparseACloudIsAClearError) {
   auto s = testing::plate(1, 1, 60);
   try {
-    discretize(*s.cloud, s.param, options(400));
+    discretize(*s.cloud, s.param, options(1600));
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("influences no cloud point"), std::string::npos) << e.what();
