@@ -40,23 +40,7 @@ end
 
 if what == "bunny" or what == "all" then
   local bunny = ps.load(path)
-  local b = bunny:bounds()
-  local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
-  local function highest(c, away)
-    local best, by = nil, -math.huge
-    for i = 1, c:count() do
-      local q = c:position(i)
-      local far = not away or math.sqrt((q[1] - away[1]) ^ 2 + (q[2] - away[2]) ^ 2 + (q[3] - away[3]) ^ 2) > 0.2 * size
-      if far and q[2] > by then best, by = q, q[2] end
-    end
-    return best
-  end
-  local ear1 = highest(bunny, nil)
-  local ear2 = highest(bunny, ear1)
-  local r = 0.04 * size
-  local opened = bunny:cut_hole(ear1, r):cut_hole(ear2, r)
-  local bottom = opened:position(opened:nearest{(b.min[1] + b.max[1]) / 2, b.min[2], (b.min[3] + b.max[3]) / 2})
-  opened = opened:cut_hole(bottom, 2 * r)
+  local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/../scripts/lib/fig4.lua")(bunny)
   opened:normal(1)
   local nb = #opened:boundaries()
   local t0, c0 = ps.clock(), os.clock()

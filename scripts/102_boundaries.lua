@@ -24,30 +24,11 @@ if not path then
   return
 end
 local bunny = ps.load(path)
-local b = bunny:bounds()
-local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
 print(string.format("bunny: %d points, %d boundary loops", bunny:count(), loops(bunny)))
 assert(loops(bunny) == 0, "the bunny is closed")
 
--- Ear tips: the highest point, and the highest point a fifth of the model away from it (y is up).
-local function highest(c, away)
-  local best, by = nil, -math.huge
-  for i = 1, c:count() do
-    local p = c:position(i)
-    local far = true
-    if away then
-      far = math.sqrt((p[1] - away[1]) ^ 2 + (p[2] - away[2]) ^ 2 + (p[3] - away[3]) ^ 2) > 0.2 * size
-    end
-    if far and p[2] > by then best, by = p, p[2] end
-  end
-  return best
-end
-local ear1 = highest(bunny, nil)
-local ear2 = highest(bunny, ear1)
-local r = 0.04 * size
-local opened = bunny:cut_hole(ear1, r):cut_hole(ear2, r)
-local bottom = opened:position(opened:nearest{(b.min[1] + b.max[1]) / 2, b.min[2], (b.min[3] + b.max[3]) / 2})
-opened = opened:cut_hole(bottom, 2 * r)
+-- Ear tips and bottom, as in the paper (scripts/lib/fig4.lua).
+local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fig4.lua")(bunny)
 local n = loops(opened)
 print(string.format("opened at two ear tips and the bottom: %d points, %d boundary loops", opened:count(), n))
 assert(n == 3)

@@ -5,21 +5,7 @@ local out = ps.args[2] or "gallery"
 
 -- 1. The bunny opened at the two ear tips and the bottom (paper Fig. 4), parameterized, checkerboard.
 local bunny = ps.load(bunny_path)
-local b = bunny:bounds()
-local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
-local function highest(c, away)
-  local best, by = nil, -math.huge
-  for i = 1, c:count() do
-    local p = c:position(i)
-    local far = not away or math.sqrt((p[1] - away[1]) ^ 2 + (p[2] - away[2]) ^ 2 + (p[3] - away[3]) ^ 2) > 0.2 * size
-    if far and p[2] > by then best, by = p, p[2] end
-  end
-  return best
-end
-local ear1 = highest(bunny)
-local ear2 = highest(bunny, ear1)
-local opened = bunny:cut_hole(ear1, 0.04 * size):cut_hole(ear2, 0.04 * size)
-opened = opened:cut_hole(opened:position(opened:nearest{(b.min[1] + b.max[1]) / 2, b.min[2], (b.min[3] + b.max[3]) / 2}), 0.08 * size)
+local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/../../scripts/lib/fig4.lua")(bunny)
 local p = ps.parameterize(opened)
 local info = p:info()
 print(string.format("bunny: genus %d, %d boundaries, %d forms, %.2f s", info.genus, info.boundaries, info.forms, info.seconds))
