@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/huge_pages.h"
 #include "core/common/log.h"
 #include "default_scenario.h"
 #include "scripting/module.h"
@@ -56,6 +57,7 @@ int run_chunk(lua_State* L) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ps::enable_huge_pages(argv);  // may re-execute this program once (core/common/huge_pages.h)
   std::vector<std::string> args(argv + 1, argv + argc);
   std::size_t at = 0;
   ps::log::Level level = ps::log::Level::normal;
