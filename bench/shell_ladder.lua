@@ -182,16 +182,29 @@ local function uptime()
   return s
 end
 
-print(string.format("shell_ladder (%s): one core per process; load average %s; %s", mode, uptime(), os.date("%Y-%m-%d %H:%M")))
+local function command(cmd)
+  local f = io.popen(cmd .. " 2>/dev/null")
+  local s = f and f:read("l") or nil
+  if f then f:close() end
+  return s or "?"
+end
+
+print(string.format("shell_ladder (%s): one core per process (machine: %s cores, load average %s); %s; commit %s",
+                    mode, command("nproc"), uptime(), os.date("%Y-%m-%d %H:%M"),
+                    command("git -C '" .. here .. "' rev-parse --short HEAD")))
+-- The same tables as Markdown (for docs/BENCHMARKS.md): work/shell_ladder_<mode>.md.
+local md = {}
 local names = which == "all" and {"plate", "roof", "pinched"} or {which}
 for _, name in ipairs(names) do
   local P = assert(problems[name], "unknown problem " .. name .. " (plate, roof, pinched or all)")
   print(string.format("\n== %s (reference %.6g) ==", P.title, P.reference))
+  md[#md + 1] = string.format("\n%s (reference %.6g):\n\n| method | nodes | points / elements | dofs | value | error | CPU s (param + shell) | order |\n| --- | --- | --- | --- | --- | --- | --- | --- |",
+                              P.title, P.reference)
   local series = {}
   local curves = {}
   for _, b in ipairs(bases) do curves[b] = {} end
-  print(string.format("%-14s %6s %7s %12s %9s %7s %7s %7s %6s", "method", "nodes", "points", "value", "error %",
-                      "param s", "shell s", "total s", "order"))
+  print(string.format("%-14s %6s %7s %7s %12s %9s %7s %7s %7s %6s", "method", "nodes", "points", "dofs", "value",
+                      "error %", "param s", "shell s", "total s", "order"))
   for _, target in ipairs(P.nodes[mode]) do
     local points = math.max(2000, 6 * target)
     local c = P.cloud(points)
@@ -205,13 +218,18 @@ for _, name in ipairs(names) do
       local shell_s = os.clock() - t0
       local rows = curves[b]
       if ok then
-        rows[#rows + 1] = {nodes = s:info().nodes, value = value, error = value / P.reference - 1,
+        local info = s:info()
+        rows[#rows + 1] = {nodes = info.nodes, value = value, error = value / P.reference - 1,
                            param = param_s, shell = shell_s, total = param_s + shell_s}
         local r = rows[#rows]
-        print(string.format("%-14s %6d %7d %12.6g %+9.3f %7.2f %7.2f %7.2f %6s", "ps " .. b, r.nodes, points, value,
-                            100 * r.error, param_s, shell_s, r.total, order(rows, #rows)))
+        print(string.format("%-14s %6d %7d %7d %12.6g %+9.3f %7.2f %7.2f %7.2f %6s", "ps " .. b, r.nodes, points,
+                            info.dofs, value, 100 * r.error, param_s, shell_s, r.total, order(rows, #rows)))
+        md[#md + 1] = string.format("| pointshell %s | %d | %d | %d | %.6g | %+.3f %% | %.2f (%.2f + %.2f) | %s |", b, r.nodes,
+                                    points, info.dofs, value, 100 * r.error, r.total, param_s, shell_s, order(rows, #rows))
       else
         print(string.format("%-14s %6d %7d failed: %s", "ps " .. b, target, points, tostring(s)))
+        md[#md + 1] = string.format("| pointshell %s | (%d) | %d | | failed: %s | | | |", b, target, points,
+                                    tostring(s):match("shell: ([^;]*)") or tostring(s))
       end
       s = nil
       collectgarbage()
@@ -224,41 +242,74 @@ for _, name in ipairs(names) do
       local mesh, model, value_of = P.ccx(n, element)
       local job = string.format("%s_%s_%d", name, element, n)
       ccx.write(work .. "/ccx/" .. job .. ".inp", mesh, model)
-      local ok, cpu = pcall(ccx.run, work .. "/ccx", job)
+      local ok, cpu, _, equations = pcall(ccx.run, work .. "/ccx", job)
       local value = ok and value_of(ccx.read_displacements(work .. "/ccx/" .. job .. ".dat"))
       if ok then
         rows[#rows + 1] = {nodes = #mesh.nodes, value = value, error = value / P.reference - 1, total = cpu}
-        print(string.format("%-14s %6d %7s %12.6g %+9.3f %7s %7s %7.2f %6s", "ccx " .. element, #mesh.nodes,
-                            #mesh.elements .. "el", value, 100 * rows[#rows].error, "", "", cpu, order(rows, #rows)))
+        print(string.format("%-14s %6d %7s %7d %12.6g %+9.3f %7s %7s %7.2f %6s", "ccx " .. element, #mesh.nodes,
+                            #mesh.elements .. "el", equations or 0, value, 100 * rows[#rows].error, "", "", cpu,
+                            order(rows, #rows)))
+        md[#md + 1] = string.format("| ccx %s | %d | %d | %d | %.6g | %+.3f %% | %.2f | %s |", element, #mesh.nodes,
+                                    #mesh.elements, equations or 0, value, 100 * rows[#rows].error, cpu, order(rows, #rows))
       else
         print(string.format("%-14s %6d failed: %s", "ccx " .. element, #mesh.nodes, tostring(cpu)))
       end
     end
   end
-  print(string.format("%-14s %13s %22s", "summary", "fitted order", "best |error| % at CPU s"))
+  -- "error reached per second": the CPU time of the first rung from which on the ladder stays within
+  -- 1 % / 0.3 % / 0.1 % of the reference (a ladder crossing zero error once is not credited early).
+  local function reach(rows, tol)
+    local at = nil
+    for i = #rows, 1, -1 do
+      if math.abs(rows[i].error) > tol then break end
+      at = rows[i]
+    end
+    return at and string.format("%.2f", at.total) or "-"
+  end
+  local summary = {"\n| method | fitted order | best error at CPU | CPU s to 1 % | to 0.3 % | to 0.1 % |\n| --- | --- | --- | --- | --- | --- |"}
+  print(string.format("%-14s %12s %24s %9s %9s %9s", "summary", "fitted order", "best |error| % at CPU s",
+                      "s to 1 %", "s to .3 %", "s to .1 %"))
   for _, key in ipairs{"linear", "quadratic", "cubic", "S8R", "S4"} do
     local rows, best = curves[key], nil
     for _, r in ipairs(rows) do
       if not best or math.abs(r.error) < math.abs(best.error) then best = r end
     end
     if best then
-      print(string.format("%-14s %13s %12.4f at %7.2f", (key:match("^S") and "ccx " or "ps ") .. key,
-                          fitted_order(rows), 100 * math.abs(best.error), best.total))
+      print(string.format("%-14s %12s %13.4f at %7.2f %9s %9s %9s", (key:match("^S") and "ccx " or "ps ") .. key,
+                          fitted_order(rows), 100 * math.abs(best.error), best.total, reach(rows, 0.01),
+                          reach(rows, 0.003), reach(rows, 0.001)))
+      summary[#summary + 1] = string.format("| %s %s | %s | %.4f %% at %.2f s | %s | %s | %s |",
+                                            key:match("^S") and "ccx" or "pointshell", key, fitted_order(rows),
+                                            100 * math.abs(best.error), best.total, reach(rows, 0.01),
+                                            reach(rows, 0.003), reach(rows, 0.001))
     end
   end
-  -- error (%) against CPU seconds, log–log, one curve per method.
+  md[#md + 1] = table.concat(summary, "\n")
+  -- |error| (%) against CPU seconds and against nodes, log–log, one curve per method.
+  local by_nodes = {}
   for _, key in ipairs{"linear", "quadratic", "cubic", "S8R", "S4"} do
-    local x, y = {}, {}
+    local x, n, y = {}, {}, {}
     for _, r in ipairs(curves[key]) do
-      x[#x + 1] = math.max(r.total, 1e-3)
+      x[#x + 1] = math.max(r.total, 1e-3)      -- ccx's `times` resolution is 10 ms
+      n[#n + 1] = r.nodes
       y[#y + 1] = math.max(100 * math.abs(r.error), 1e-4)
     end
     if #x > 0 then
-      series[#series + 1] = {name = (key:match("^S") and "ccx " or "pointshell ") .. key, x = x, y = y}
+      local label = (key:match("^S") and "ccx " or "pointshell ") .. key
+      series[#series + 1] = {name = label, x = x, y = y}
+      by_nodes[#by_nodes + 1] = {name = label, x = n, y = y}
     end
   end
   local png = png_dir .. "/shell_" .. name .. ".png"
   ps.plot{file = png, title = P.title .. " (" .. mode .. ")", x_label = "CPU seconds (one core)",
           y_label = "|error| %", log_x = true, log_y = true, series = series}
-  print("plot: " .. png)
+  local png_nodes = png_dir .. "/shell_" .. name .. "_nodes.png"
+  ps.plot{file = png_nodes, title = P.title .. " (" .. mode .. ")", x_label = "nodes",
+          y_label = "|error| %", log_x = true, log_y = true, series = by_nodes}
+  print("plots: " .. png .. ", " .. png_nodes)
 end
+local mdfile = work .. "/shell_ladder_" .. mode .. ".md"
+local f = assert(io.open(mdfile, "w"))
+f:write(table.concat(md, "\n"), "\n")
+f:close()
+print("markdown tables: " .. mdfile)

@@ -148,7 +148,9 @@ function M.read_displacements(path)
 end
 
 -- Runs `ccx -i job` in dir on one core. Returns the CPU seconds (user + system of the child, from the
--- shell's `times`, 10 ms resolution) and the wall seconds; an error (with the log's tail) if ccx fails.
+-- shell's `times`, 10 ms resolution), the wall seconds and the number of equations ccx reports (its shells
+-- are expanded to 20-node bricks tied to the shell nodes by MPCs); an error (with the log's tail) if ccx
+-- fails.
 function M.run(dir, job, ccx)
   ccx = ccx or os.getenv("PS_CCX") or "ccx"
   local env = "OMP_NUM_THREADS=1 CCX_NPROC_STIFFNESS=1 CCX_NPROC_EQUATION_SOLVER=1 CCX_NPROC_RESULTS=1"
@@ -173,8 +175,14 @@ function M.run(dir, job, ccx)
     return table.concat(all, "\n", math.max(1, #all - 8))
   end
   if rc ~= 0 or not um then error(string.format("ccx failed on %s/%s.inp (status %s):\n%s", dir, job, tostring(rc), tail()), 2) end
-  -- ccx reports input errors with status 0 and no table; read_displacements names that case.
-  return sec(um, us) + sec(sm, ss), wall
+  local equations
+  local f = io.open(log)
+  if f then
+    equations = tonumber(f:read("a"):match("number of equations%s+(%d+)"))
+    f:close()
+  end
+  -- ccx reports some input errors with status 0 and no table; read_displacements names that case.
+  return sec(um, us) + sec(sm, ss), wall, equations
 end
 
 return M
