@@ -60,8 +60,12 @@ AnalyticShape cylindrical_panel(double radius, double length, double angle_deg, 
 }
 
 AnalyticShape open_cylinder(double radius, double length, int n, unsigned seed) {
-  AnalyticShape s;
   pointcloud::Cloud c = pointcloud::shapes::cylinder(radius, length, {n, seed});
+  return open_cylinder(radius, length, c.positions(), c.normals());
+}
+
+AnalyticShape open_cylinder(double radius, double length, Points points, Points normals) {
+  AnalyticShape s;
   const double period = 2 * kPi * radius;
   s.param.boundaries = 2;
   s.param.forms = 1;
@@ -75,14 +79,14 @@ AnalyticShape open_cylinder(double radius, double length, int n, unsigned seed) 
   seam.from = -length / 2;
   seam.to = length / 2;
   s.param.seams.push_back(seam);
-  for (const Vec3& x : c.positions()) {
+  for (const Vec3& x : points) {
     double phi = std::atan2(x.y(), x.x());
     if (phi < 0) phi += 2 * kPi;
     s.param.theta.emplace_back(radius * phi, x.z());
     s.param.patch.push_back(0);
   }
-  finish(s.param, c.size());
-  s.cloud = std::make_unique<pointcloud::Cloud>(std::move(c));
+  finish(s.param, points.size());
+  s.cloud = std::make_unique<pointcloud::Cloud>(std::move(points), std::move(normals));
   s.surface = [radius](int, const Vec2& t) {
     const double phi = t.x() / radius;
     return Vec3(radius * std::cos(phi), radius * std::sin(phi), t.y());

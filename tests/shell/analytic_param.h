@@ -25,6 +25,8 @@ AnalyticShape plate(double width, double height, int n, unsigned seed = 1);
 AnalyticShape cylindrical_panel(double radius, double length, double angle_deg, int n, unsigned seed = 1);
 // Axis z, z ∈ [−L/2, L/2]; θ = (Rφ, z), φ ∈ [0, 2π); seam: side θ1 max glued to side θ1 min.
 AnalyticShape open_cylinder(double radius, double length, int n, unsigned seed = 1);
+// The same map for given points on that cylinder (e.g. a cloud densified near point loads).
+AnalyticShape open_cylinder(double radius, double length, Points points, Points normals = {});
 // x + iy = exp(θ1 + iθ2), θ ∈ [0, a] × [0, b]: an annular sector, λ = e^θ1 (conformal, not isometric).
 AnalyticShape exp_sector(double a, double b, int n, unsigned seed = 1);
 // The plate [0, 2] × [0, 1] as two unit patches: patch 0 = [0, 1] × [0, 1] (θ = (x, y)); patch 1 has

@@ -3,8 +3,10 @@
 // KKT solve. Also: penalty against multipliers, patch test, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/shell/shell.h"
 #include "tests/shell/analytic_param.h"
@@ -34,6 +36,9 @@ PlateCase make_plate(int points) {
   return c;
 }
 
+// PS_PLATE_NODES overrides the node count of the accuracy tests (convergence runs, docs/shell.md).
+int accuracy_nodes(int fallback) { return std::getenv("PS_PLATE_NODES") ? std::atoi(std::getenv("PS_PLATE_NODES")) : fallback; }
+
 ShellOptions plate_options(int nodes) {
   ShellOptions o;
   o.material.E = 1e7;
@@ -53,8 +58,8 @@ ShellOptions plate_options(int nodes) {
 double rel(double v, double ref) { return v / ref - 1; }
 
 TEST(ShellPlate, SimplySupportedUniformLoad) {
-  PlateCase c = make_plate(3000);
-  Shell s(*c.shape.cloud, c.shape.param, plate_options(400));
+  PlateCase c = make_plate(std::max(3000, 6 * accuracy_nodes(900)));
+  Shell s(*c.shape.cloud, c.shape.param, plate_options(accuracy_nodes(900)));
   s.fix(c.edge, "xyz");
   const double q = 1.0;
   s.pressure([q](double) { return -q; });  // along −z: the normal is +z
@@ -65,17 +70,18 @@ TEST(ShellPlate, SimplySupportedUniformLoad) {
   std::printf("SS plate: nodes %d  w err %.3g%%  M err %.3g%%  (assembly %.3f s, factor %.3f s, solve %.3f s)\n",
               s.info().nodes, 100 * rel(w, w_ref), 100 * rel(M, M_ref), r.assembly_seconds, r.factor_seconds,
               r.solve_seconds);
-  // At 400 nodes (cubic, 5×5 Gauss): w +0.44 %, M +1.5 % (the moment needs more nodes: docs/BENCHMARKS.md).
+  // Cubic, 5×5 Gauss: w +0.04 % / +0.18 %, M +1.22 % / +0.23 % at 400 / 900 nodes: the centre moment converges
+  // to the reference (observed order 2–4 in h) (docs/shell.md "Moments"), so the 1 % bar is asserted at 900.
   EXPECT_NEAR(w, w_ref, 5e-3 * w_ref);
-  EXPECT_NEAR(M, M_ref, 2.5e-2 * M_ref);
+  EXPECT_NEAR(M, M_ref, 1e-2 * M_ref);
   EXPECT_LT(r.residual, 1e-8);
   // Symmetry of the solution: M_x = M_y at the centre.
   EXPECT_NEAR(s.stress(c.centre_point).bending.y(), -M, 2e-2 * M);
 }
 
 TEST(ShellPlate, ClampedUniformLoad) {
-  PlateCase c = make_plate(3000);
-  Shell s(*c.shape.cloud, c.shape.param, plate_options(400));
+  PlateCase c = make_plate(std::max(3000, 6 * accuracy_nodes(900)));
+  Shell s(*c.shape.cloud, c.shape.param, plate_options(accuracy_nodes(900)));
   s.clamp(c.edge);
   const double q = 1.0;
   s.pressure([q](double) { return -q; });
@@ -93,10 +99,11 @@ TEST(ShellPlate, ClampedUniformLoad) {
   const double Me = -s.stress(mid).bending.x(), Me_ref = -0.0513338 * q;
   std::printf("clamped plate: nodes %d  w err %.3g%%  M err %.3g%%  M_edge err %.3g%%\n", s.info().nodes,
               100 * rel(w, w_ref), 100 * rel(M, M_ref), 100 * rel(Me, Me_ref));
-  // At 400 nodes: w −0.006 %, M +1.45 %, edge moment −6 % (steepest gradient, largest error).
+  // At 400 / 900 nodes: w −0.27 % / −0.0002 %, M +1.06 % / +0.46 %, edge moment −6.7 % / −3.25 % (MLS second
+  // derivatives from one-sided supports at the clamped edge; order ≈ 1.8; docs/shell.md "Moments").
   EXPECT_NEAR(w, w_ref, 5e-3 * w_ref);
-  EXPECT_NEAR(M, M_ref, 2.5e-2 * M_ref);
-  EXPECT_NEAR(Me, Me_ref, 8e-2 * std::abs(Me_ref));
+  EXPECT_NEAR(M, M_ref, 1e-2 * M_ref);
+  EXPECT_NEAR(Me, Me_ref, 4e-2 * std::abs(Me_ref));
 }
 
 TEST(ShellPlate, SimplySupportedCentrePointLoad) {

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 
 #include "core/shell/shell.h"
+#include "core/pointcloud/shapes.h"
 #include "tests/shell/analytic_param.h"
 
 using namespace ps;
@@ -58,20 +60,65 @@ TEST(ShellRoof, ScordelisLoWithinHalfPercent) {
 namespace {
 
 // Pinched cylinder (benchmarks.md): R = 300, L = 600, t = 3, E = 3e6, ν = 0.3, two opposite radial loads
-// P = 1 at mid-length, ends on rigid diaphragms (u_x = u_y = 0). Whole cylinder, one patch with a periodic
-// seam; reference radial displacement under the load 1.8282e-5.
-double pinched(int nodes, int quadrature, int points, double* seconds) {
-  auto shape = ps::shell::testing::open_cylinder(300, 600, points);
-  std::vector<int> ends;
-  int a = -1, b = -1;
-  double da = 1e9, db = 1e9;
-  for (std::size_t i = 0; i < shape.cloud->size(); ++i) {
-    const Vec3& x = shape.cloud->position(i);
-    if (std::abs(std::abs(x.z()) - 300) < 1e-6) ends.push_back(int(i));
-    const double d1 = (x - Vec3(300, 0, 0)).norm(), d2 = (x - Vec3(-300, 0, 0)).norm();
-    if (d1 < da) da = d1, a = int(i);
-    if (d2 < db) db = d2, b = int(i);
+// P = 1 at mid-length, ends on rigid diaphragms (u_x = u_y = 0: the two components in the diaphragm plane;
+// u_z and the rotation about the rim stay free). Reference radial displacement under the load 1.8282e-5.
+//
+// Whole cylinder, one patch with a periodic seam. The loads sit at φ = 90° and 270° (θ1 = πR/2, 3πR/2), away
+// from the seam (the problem is rotationally symmetric, so this is the benchmark). The w under a point load
+// varies on the length √(Rt) ≈ 30 and its bending field is log-singular: uniform nodes (cells ≈ 27 at 1,600
+// nodes) converge slowly from below, so the quadtree is refined around both loads (`levels` halvings of the
+// base cell, `rings` cells of each level around the load) and the cloud is densified there (the reference
+// surface is fitted from the cloud: every small support needs points). The loads are cloud points placed
+// exactly at the load positions; the force goes to the nodes through the shape functions there (the
+// consistent point load), and w is read at the same point. u_z has a rigid mode (diaphragms leave it free):
+// it is fixed at one point of the mid-circle, where u_z = 0 by symmetry.
+struct Pinch {
+  int nodes = 0;
+  double w = 0, seconds = 0, fit_max = 0;
+};
+
+// Local refinement around a point load: `levels` halvings of the base cell, each level covering `rings`
+// of its cells around the load (Quadtree::refine_around; 2:1 balance grades the rest).
+void refine_at(Quadtree& t, const Vec2& load, double cell, int levels, double rings) {
+  for (int k = 1; k <= levels; ++k) {
+    const double size = cell / std::ldexp(1.0, k);
+    t.refine_around(0, load, rings * size, 1.01 * size);
   }
+}
+
+// Cloud points at half the cell size of each refinement level over the square it covers (plus a margin for
+// the supports), jittered; `at` maps θ to the surface.
+void densify(Points& pts, const Vec2& load, double cell, int levels, double rings,
+             const std::function<Vec3(const Vec2&)>& at) {
+  std::uint64_t rng = 12345;
+  auto jitter = [&rng]() {
+    rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(rng >> 11) / double(1ULL << 53) - 0.5;
+  };
+  double inner = 0;
+  for (int k = levels; k >= 1; --k) {
+    const double size = cell / std::ldexp(1.0, k), step = size / 2, reach = (rings + 4) * size;
+    const int n = int(std::ceil(reach / step));
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j) {
+        if (i == 0 && j == 0) continue;
+        const Vec2 d(i * step + (i ? 0.3 * step * jitter() : 0), j * step + (j ? 0.3 * step * jitter() : 0));
+        const double r = d.cwiseAbs().maxCoeff();
+        if (r < inner || r > reach) continue;
+        pts.push_back(at(load + d));
+      }
+    inner = reach;
+  }
+}
+
+double base_cell(const param::Parameterization& param, int nodes) {
+  QuadtreeOptions q;
+  q.target_nodes = nodes;
+  const Quadtree t = Quadtree::build(param, q);
+  return t.cell(t.leaves()[0]).size.maxCoeff();
+}
+
+ShellOptions pinch_options(int nodes, int quadrature) {
   ShellOptions o;
   o.material.E = 3e6;
   o.material.nu = 0.3;
@@ -80,29 +127,76 @@ double pinched(int nodes, int quadrature, int points, double* seconds) {
   o.discretization.target_nodes = nodes;
   o.discretization.basis = Basis::cubic;
   o.discretization.quadrature_order = quadrature;
-  Shell s(*shape.cloud, shape.param, o);
+  return o;
+}
+
+Pinch pinched(int base_nodes, int levels, double rings, int quadrature) {
+  constexpr double R = 300, L = 600;
+  const double phis[2] = {M_PI / 2, 3 * M_PI / 2};
+  ps::pointcloud::Cloud base = ps::pointcloud::shapes::cylinder(R, L, {4 * base_nodes, 1});
+  const double cell = base_cell(ps::shell::testing::open_cylinder(R, L, base.positions()).param, base_nodes);
+  Points pts = base.positions();
+  const std::size_t load0 = pts.size();
+  for (double phi : phis) pts.emplace_back(R * std::cos(phi), R * std::sin(phi), 0);
+  const std::size_t anchor = pts.size();
+  pts.emplace_back(R * std::cos(M_PI / 4), R * std::sin(M_PI / 4), 0);
+  auto at = [R](const Vec2& t) { return Vec3(R * std::cos(t.x() / R), R * std::sin(t.x() / R), t.y()); };
+  for (double phi : phis) densify(pts, Vec2(R * phi, 0), cell, levels, rings, at);
+  auto shape = ps::shell::testing::open_cylinder(R, L, std::move(pts));
+  std::vector<int> ends;
+  for (std::size_t i = 0; i < shape.cloud->size(); ++i)
+    if (std::abs(std::abs(shape.cloud->position(i).z()) - L / 2) < 1e-6) ends.push_back(int(i));
+  const ShellOptions o = pinch_options(base_nodes, quadrature);
+  Discretization d = discretize(*shape.cloud, shape.param, o.discretization);
+  if (levels > 0) {
+    Quadtree t = d.tree;
+    for (double phi : phis) refine_at(t, Vec2(R * phi, 0), cell, levels, rings);
+    d = rediscretize(*shape.cloud, shape.param, o.discretization, t);
+  }
+  Pinch out;
+  out.fit_max = d.fit.max;
+  Shell s(std::move(d), *shape.cloud, shape.param, o);
   s.fix(ends, "xy");
-  const Vec3 pa = shape.cloud->position(std::size_t(a)), pb = shape.cloud->position(std::size_t(b));
-  const Vec3 na(pa.x(), pa.y(), 0), nb(pb.x(), pb.y(), 0);
-  s.force({a}, [na](double) { return Vec3(-na.normalized()); });
-  s.force({b}, [nb](double) { return Vec3(-nb.normalized()); });
+  s.fix({int(anchor)}, "z");
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 n(std::cos(phis[k]), std::sin(phis[k]), 0);
+    s.force({int(load0) + k}, [n](double) { return Vec3(-n); });
+  }
   const StaticResult r = s.solve_static({});
-  *seconds = r.seconds;
-  return -s.displacement(a).dot(na.normalized());
+  out.nodes = s.info().nodes;
+  out.seconds = r.seconds;
+  for (int k = 0; k < 2; ++k)
+    out.w += -0.5 * s.displacement(int(load0) + k).dot(Vec3(std::cos(phis[k]), std::sin(phis[k]), 0));
+  return out;
+}
+
+int env_int(const char* name, int fallback) { return std::getenv(name) ? std::atoi(std::getenv(name)) : fallback; }
+double env_double(const char* name, double fallback) {
+  return std::getenv(name) ? std::atof(std::getenv(name)) : fallback;
 }
 
 }  // namespace
 
-// NOT yet within the 1 % bar at test size: uniform nodes converge from below, −10.3 % at 900 nodes,
-// −4.4 % at 1600 (bench/shell_ladders for the ladder). The test guards the 900-node figure; set
-// PS_PINCH_NODES to run it larger.
-TEST(ShellRoof, PinchedCylinderConvergesFromBelow) {
-  const int nodes = std::getenv("PS_PINCH_NODES") ? std::atoi(std::getenv("PS_PINCH_NODES")) : 900;
-  double sec = 0;
-  const double w = pinched(nodes, 4, 4 * nodes, &sec);
-  std::printf("pinched cylinder: nodes %d w %.6g reference 1.8282e-5 error %.3f %% (%.2f s)\n", nodes, w,
-              100 * (w / 1.8282e-5 - 1), sec);
-  const double tol = nodes >= 1600 ? 0.05 : 0.11;
-  EXPECT_LT(w, 1.8282e-5);  // the displacement method is stiff: from below
-  EXPECT_NEAR(w, 1.8282e-5, tol * 1.8282e-5);
+// Whole cylinder. Uniform nodes converge slowly from below (−26.8 % at 385 nodes, −10.3 % at 900, −4.4 % at
+// 1,600). At test size (base 400 nodes, 3 levels of refinement at the loads, 697 nodes) the refined model
+// is −5.05 %: five times closer than the uniform one. The 1 % bar needs base 1,600 + 3 levels (1,952 nodes:
+// −0.57 %, about 1 min; docs/BENCHMARKS.md):
+//   PS_PINCH_NODES=1600 PS_PINCH_LEVELS=3 build/tests/shell/test_shell_roof --gtest_filter=*Pinched*
+TEST(ShellRoof, PinchedCylinderRefinedAtTheLoads) {
+  const int nodes = env_int("PS_PINCH_NODES", 400), levels = env_int("PS_PINCH_LEVELS", 3);
+  const double rings = env_double("PS_PINCH_RINGS", 3);
+  const Pinch p = pinched(nodes, levels, rings, env_int("PS_PINCH_GAUSS", 4));
+  const double err = p.w / 1.8282e-5 - 1;
+  std::printf("pinched cylinder: base %d nodes, %d levels, %.1f rings -> %d nodes: w %.6g reference 1.8282e-5 "
+              "error %.3f %% (%.2f s, fit max %.2g)\n",
+              nodes, levels, rings, p.nodes, p.w, 100 * err, p.seconds, p.fit_max);
+  EXPECT_LT(p.w, 1.8282e-5);  // the displacement method is stiff: from below
+  if (nodes >= 1600 && levels >= 3) {
+    EXPECT_NEAR(p.w, 1.8282e-5, 0.01 * 1.8282e-5);
+  } else if (nodes == 400 && levels == 3) {
+    EXPECT_NEAR(err, -0.0505, 0.005);  // measured −5.05 %
+    const Pinch uniform = pinched(nodes, 0, rings, 4);
+    std::printf("  uniform %d nodes: error %.3f %%\n", uniform.nodes, 100 * (uniform.w / 1.8282e-5 - 1));
+    EXPECT_LT(std::abs(err), 0.25 * std::abs(uniform.w / 1.8282e-5 - 1));  // refinement at the loads pays
+  }
 }
