@@ -51,6 +51,8 @@ class HarmonicSolver {
   const std::vector<int>& pinned() const { return pinned_; }
   const Laplacian& laplacian() const { return *lap_; }
   double factor_seconds() const { return factor_seconds_; }
+  // True when the factorization came from the Laplacian's cache (same L, same fixed set; laplacian.h).
+  bool reused_factor() const { return reused_; }
   // Bi-CGSTAB: iterations and relative residual of the last solve (0 for cholmod).
   int last_iterations() const { return last_iterations_; }
   double last_residual() const { return last_residual_; }
@@ -61,6 +63,7 @@ class HarmonicSolver {
   const Laplacian* lap_ = nullptr;
   std::vector<int> fixed_, pinned_;
   double factor_seconds_ = 0;
+  bool reused_ = false;
   mutable int last_iterations_ = 0;
   mutable double last_residual_ = 0;
 };

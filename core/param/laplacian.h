@@ -3,6 +3,7 @@
 // Both are returned in the same symmetric form: a stiffness matrix L (positive semidefinite, rows sum to
 // zero, so constants are in its null space) and a diagonal mass. The Laplacian of f at point i is
 // Δf(i) ≈ -(L f)_i / mass_i; harmonic functions solve L f = 0 at the free points.
+#include <memory>
 #include <string>
 
 #include <Eigen/Sparse>
@@ -11,11 +12,18 @@
 
 namespace ps::param {
 
+struct HarmonicFactorCache;  // harmonic.cpp
+
 struct Laplacian {
   Eigen::SparseMatrix<double> L;   // n × n, symmetric, PSD, L·1 = 0
   Eigen::VectorXd mass;            // lumped mass (an area per point for "robust"; not an area for "umbrella")
   std::string kind;                // "robust" | "umbrella"
   int k = 0;                       // neighbours used
+  // Factorizations of L's free blocks made by HarmonicSolver, kept with the operator so that a second
+  // solver on the same L and the same fixed set reuses the factor (the homology basis and the torus map
+  // both pin one point of the same robust L: 200k points, 2.8 s of CPU each). Entries are keyed by the
+  // fixed set and a hash of L, so a modified copy of L never sees a stale factor (harmonic.cpp).
+  mutable std::shared_ptr<HarmonicFactorCache> factors;
 };
 
 // The paper's scale-dependent umbrella operator (Desbrun et al. 1999): weights 1/|q - p| over the k

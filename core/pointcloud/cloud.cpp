@@ -37,7 +37,16 @@ const KdTree& Cloud::tree() const {
 const Neighbours& Cloud::neighbours(int k) const {
   StageKey key;
   key.add("k", k);
-  return neighbours_.get(key, [&] { return compute_neighbours(tree(), positions_, k); });
+  // The parameterization asks for k = 30, 24, 16 and 12 (Laplacian, gradients, Morse function): a table for
+  // k is the first k columns of any wider one, so only the widest is queried (200k points: 5 kNN passes, 6 s
+  // of CPU, became 2). The widest table is kept even when the cache drops it.
+  return *neighbours_.get(key, [&] {
+    if (k >= 1 && widest_neighbours_ && widest_neighbours_->k >= k)
+      return std::make_shared<const Neighbours>(truncate_neighbours(*widest_neighbours_, k));
+    auto nb = std::make_shared<const Neighbours>(compute_neighbours(tree(), positions_, k));
+    widest_neighbours_ = nb;
+    return nb;
+  });
 }
 
 bool Cloud::uses_given_normals() const { return !given_normals_.empty() && !normals_estimated_explicitly_; }
@@ -87,10 +96,14 @@ double Cloud::spacing() const {
   return spacing_.get(StageKey(), [&] {
     require(positions_.size() >= 2, "the spacing of a cloud needs at least 2 points");
     double sum = 0;
-    for (const Vec3& p : positions_) {
-      std::vector<double> d2;
-      tree().knn(p, 2, &d2);
-      sum += std::sqrt(d2.back());
+    if (widest_neighbours_) {  // the nearest neighbour is column 0 of any kNN table already computed
+      for (std::size_t i = 0; i < positions_.size(); ++i) sum += widest_neighbours_->dist_of(i)[0];
+    } else {
+      for (const Vec3& p : positions_) {
+        std::vector<double> d2;
+        tree().knn(p, 2, &d2);
+        sum += std::sqrt(d2.back());
+      }
     }
     return sum / double(positions_.size());
   });

@@ -74,7 +74,9 @@ class Cloud {
   BoundaryOptions boundary_options_;
 
   mutable Lazy<KdTree> tree_{"kdtree"};
-  mutable Lazy<Neighbours> neighbours_{"neighbours", log::Level::verbose, 2};
+  mutable Lazy<std::shared_ptr<const Neighbours>> neighbours_{"neighbours", log::Level::verbose, 2};
+  // The widest kNN table computed so far: narrower requests are its first columns (no new queries).
+  mutable std::shared_ptr<const Neighbours> widest_neighbours_;
   mutable Lazy<Points> normals_{"normals", log::Level::normal};
   mutable Lazy<std::vector<Frame>> frames_{"frames"};
   mutable Lazy<double> spacing_{"spacing"};

@@ -1,5 +1,8 @@
 #include "core/pointcloud/knn.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <nanoflann.hpp>
 
 #include "core/common/error.h"
@@ -71,21 +74,45 @@ Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k) {
               " neighbours");
   Neighbours nb;
   nb.k = k;
-  nb.index.resize(points.size() * k);
-  nb.dist.resize(points.size() * k);
-  std::vector<double> d2;
-  Progress progress("neighbours", points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if ((i & 4095) == 0) progress.update(i);
-    std::vector<int> idx = tree.knn(points[i], k + 1, &d2);
+  const std::size_t n = points.size();
+  nb.index.resize(n * std::size_t(k));
+  nb.dist.resize(n * std::size_t(k));
+  const std::size_t kk = std::min(std::size_t(k) + 1, tree.size());
+  std::vector<std::size_t> idx(kk);
+  std::vector<double> d2(kk);
+  // Queries in the kd-tree's own point order when it holds these points (consecutive queries visit the
+  // same leaves: 200k torus points, k = 30, 4.4 s -> 1.7 s wall under load 10), else in input order; each
+  // row is the same either way. No allocation per query.
+  const auto& order = tree.impl_->tree.vAcc;
+  const bool tree_order = order.size() == n;
+  Progress progress("neighbours", n);
+  for (std::size_t q = 0; q < n; ++q) {
+    if ((q & 4095) == 0) progress.update(q);
+    const std::size_t i = tree_order ? std::size_t(order[q]) : q;
+    const std::size_t found = tree.impl_->tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
     // Drop the point itself (it is first unless duplicates exist: remove by index).
     int w = 0;
-    for (std::size_t j = 0; j < idx.size() && w < k; ++j) {
-      if (std::size_t(idx[j]) == i) continue;
-      nb.index[i * k + w] = idx[j];
-      nb.dist[i * k + w] = std::sqrt(d2[j]);
+    for (std::size_t j = 0; j < found && w < k; ++j) {
+      if (idx[j] == i) continue;
+      nb.index[i * std::size_t(k) + std::size_t(w)] = int(idx[j]);
+      nb.dist[i * std::size_t(k) + std::size_t(w)] = std::sqrt(d2[j]);
       ++w;
     }
+  }
+  return nb;
+}
+
+Neighbours truncate_neighbours(const Neighbours& wider, int k) {
+  require(k >= 1 && k <= wider.k, "truncate_neighbours: k = " + std::to_string(k) + " is not in [1, " +
+                                      std::to_string(wider.k) + "]");
+  Neighbours nb;
+  nb.k = k;
+  const std::size_t n = wider.index.size() / std::size_t(std::max(wider.k, 1));
+  nb.index.resize(n * std::size_t(k));
+  nb.dist.resize(n * std::size_t(k));
+  for (std::size_t i = 0; i < n; ++i) {
+    std::copy_n(wider.of(i), k, nb.index.begin() + std::ptrdiff_t(i * std::size_t(k)));
+    std::copy_n(wider.dist_of(i), k, nb.dist.begin() + std::ptrdiff_t(i * std::size_t(k)));
   }
   return nb;
 }

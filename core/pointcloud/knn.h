@@ -7,6 +7,8 @@
 
 namespace ps::pointcloud {
 
+struct Neighbours;
+
 class KdTree {
  public:
   explicit KdTree(const Points& points);
@@ -22,6 +24,9 @@ class KdTree {
   std::size_t size() const;
 
  private:
+  friend Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k);
+// The first k columns of a wider table (same points): the k nearest are the first k of the k' nearest.
+Neighbours truncate_neighbours(const Neighbours& wider, int k);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -37,5 +42,7 @@ struct Neighbours {
 };
 
 Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k);
+// The first k columns of a wider table (same points): the k nearest are the first k of the k' nearest.
+Neighbours truncate_neighbours(const Neighbours& wider, int k);
 
 }  // namespace ps::pointcloud

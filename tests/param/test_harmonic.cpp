@@ -121,6 +121,32 @@ TEST(ParamHarmonic, PeriodicOnTheTorusGivesTheModulus) {
   EXPECT_LT(hi - lo, 5e-3);  // measured 2.5e-3
 }
 
+// A second solver on the same operator and fixed set reuses the first one's CHOLMOD factor (the homology
+// basis and the torus map both pin one point of the same L) and solves identically; a changed copy of L
+// or another fixed set gets a factorization of its own.
+TEST(ParamHarmonic, FactorIsReusedOnlyForTheSameOperatorAndFixedSet) {
+  const pointcloud::Cloud c = shapes::torus(2, 1, {3000, 5});
+  const Laplacian lap = robust_laplacian(c);
+  const Cut cut = analytic::meridian_cut(c, 0.6);
+  HarmonicSolver first(lap, {});
+  EXPECT_FALSE(first.reused_factor());
+  const Eigen::VectorXd f1 = first.solve_periodic(cut);
+  HarmonicSolver second(lap, {});
+  EXPECT_TRUE(second.reused_factor());
+  EXPECT_EQ(second.pinned(), first.pinned());
+  EXPECT_EQ((second.solve_periodic(cut) - f1).norm(), 0.0);
+  Laplacian scaled = lap;  // shares the cache pointer, not the matrix
+  scaled.L *= 2;
+  HarmonicSolver third(scaled, {});
+  EXPECT_FALSE(third.reused_factor());
+  EXPECT_LT((third.solve_periodic(cut) - f1).cwiseAbs().maxCoeff(), 1e-9);  // jump rhs scales with L
+  HarmonicSolver fixed(lap, {0, 1});
+  EXPECT_FALSE(fixed.reused_factor());
+  EXPECT_TRUE(fixed.pinned().empty());
+  HarmonicSolver iterative(lap, {}, HarmonicOptions{"bicgstab"});
+  EXPECT_FALSE(iterative.reused_factor());
+}
+
 TEST(ParamHarmonic, RejectsBadFixedSets) {
   auto c = shapes::plate(1, 1, {300, 1});
   const Laplacian lap = umbrella_laplacian(c, 12);

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
+#include "core/common/error.h"
+#include "core/pointcloud/cloud.h"
 #include "core/pointcloud/knn.h"
 
 namespace ps::pointcloud {
@@ -39,6 +42,41 @@ TEST(Knn, NeighboursExcludeSelf) {
   EXPECT_EQ(nb.of(10)[0] + nb.of(10)[1], 20);  // 9 and 11
   EXPECT_DOUBLE_EQ(nb.dist_of(10)[0], 1.0);
   EXPECT_THROW(compute_neighbours(tree, pts, 30), std::exception);
+}
+
+
+// Every row of the table (queried in the kd-tree's order) is the brute-force k nearest of that point, and a
+// cloud's narrower table, taken from the columns of a wider one, is the same as a fresh query.
+TEST(Knn, TableRowsAreBruteForceAndNarrowerTablesAreColumnsOfWider) {
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Points pts(3000);
+  for (auto& p : pts) p = Vec3(u(g), u(g), u(g));
+  KdTree tree(pts);
+  const Neighbours wide = compute_neighbours(tree, pts, 20);
+  for (std::size_t i = 0; i < pts.size(); i += 37) {
+    std::vector<std::pair<double, int>> all;
+    for (int j = 0; j < int(pts.size()); ++j)
+      if (j != int(i)) all.emplace_back((pts[std::size_t(j)] - pts[i]).squaredNorm(), j);
+    std::sort(all.begin(), all.end());
+    for (int a = 0; a < 20; ++a) {
+      EXPECT_EQ(wide.of(i)[a], all[std::size_t(a)].second) << "point " << i << " column " << a;
+      EXPECT_NEAR(wide.dist_of(i)[a], std::sqrt(all[std::size_t(a)].first), 1e-12);
+    }
+  }
+  Cloud cloud(pts);
+  const Neighbours& c20 = cloud.neighbours(20);
+  EXPECT_EQ(c20.index, wide.index);
+  const Neighbours direct8 = compute_neighbours(tree, pts, 8);
+  const Neighbours& c8 = cloud.neighbours(8);  // from the k = 20 table
+  EXPECT_EQ(c8.k, 8);
+  EXPECT_EQ(c8.index, direct8.index);
+  EXPECT_EQ(c8.dist, direct8.dist);
+  const Cloud fresh(pts);  // spacing by its own nearest-neighbour queries
+  EXPECT_NEAR(cloud.spacing(), fresh.spacing(), 1e-14);
+  EXPECT_GT(cloud.spacing(), 0.0);
+  EXPECT_THROW(cloud.neighbours(0), Error);
+  EXPECT_THROW(truncate_neighbours(wide, 21), Error);
 }
 
 }  // namespace ps::pointcloud
