@@ -117,7 +117,23 @@ do
     nodes = {quick = {400, 900, 1600}, full = {400, 900, 1600, 2500}},
     elements = {quick = {4, 8, 16}, full = {4, 8, 16, 24, 32}},      -- 3n around × n along
     quadrature = {linear = 3, quadratic = 4, cubic = 4},
-    cloud = function(points) return ps.shapes.cylinder{radius = R, length = L, n = points, seed = 3} end,
+    -- The generated cylinder plus cloud points exactly at the two loads and at the u_z anchor (as ccx has
+    -- nodes there): with the nearest generated point instead, the load moves by up to half a spacing.
+    -- Written as .xyz with the analytic normals and read back (Lua has no point-list constructor).
+    cloud = function(points)
+      local base = ps.shapes.cylinder{radius = R, length = L, n = points, seed = 3}
+      local path = work .. "/pinched_cloud.xyz"
+      local f = assert(io.open(path, "w"))
+      for i = 1, base:count() do
+        local x, n = base:position(i), base:normal(i)
+        f:write(string.format("%.17g %.17g %.17g %.17g %.17g %.17g\n", x[1], x[2], x[3], n[1], n[2], n[3]))
+      end
+      for _, q in ipairs{{R, 0}, {-R, 0}, {0, R}} do
+        f:write(string.format("%.17g %.17g 0 %.17g %.17g 0\n", q[1], q[2], q[1] / R, q[2] / R))
+      end
+      f:close()
+      return ps.load(path)
+    end,
     pointshell = function(c, p, o)
       local s = ps.shell(p, {E = E, nu = nu, thickness = t, nodes = o.nodes, basis = o.basis,
                              quadrature = o.quadrature, nonlinear = false})
@@ -190,7 +206,7 @@ local function command(cmd)
 end
 
 print(string.format("shell_ladder (%s): one core per process (machine: %s cores, load average %s); %s; commit %s",
-                    mode, command("nproc"), uptime(), os.date("%Y-%m-%d %H:%M"),
+                    mode, command("getconf _NPROCESSORS_ONLN"), uptime(), os.date("%Y-%m-%d %H:%M"),
                     command("git -C '" .. here .. "' rev-parse --short HEAD")))
 -- The same tables as Markdown (for docs/BENCHMARKS.md): work/shell_ladder_<mode>.md.
 local md = {}
