@@ -91,6 +91,8 @@ int l_render(lua_State* L) {
     set_field(L, "min", info.min);
     set_field(L, "max", info.max);
     set_field(L, "points", double(info.points));
+    if (info.checker_size > 0) set_field(L, "checker_size", info.checker_size);
+    if (!info.label.empty()) set_field(L, "label", info.label);
     set_field(L, "seconds", info.seconds);
     return 1;
   });

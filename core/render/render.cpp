@@ -24,6 +24,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -341,6 +343,29 @@ std::vector<double> category_ticks(const ColorField& f) {
   return t;
 }
 
+// The scalar bar's title is centred over the bar, which sits at the right edge: break it into at most
+// two lines at spaces or underscores, then shrink the font until the longest line fits the width
+// available (`avail` pixels; a bold Arial character is about 0.62 em wide). Returns the text and font.
+std::pair<std::string, int> fit_bar_title(const std::string& label, double avail, int font) {
+  auto fits = [&](std::size_t chars, int f) { return double(chars) * 0.62 * f <= avail; };
+  std::string text = label;
+  std::size_t longest = label.size();
+  if (!fits(label.size(), font)) {
+    // The break (after a space or underscore) that makes the longer line shortest.
+    std::size_t best = std::string::npos;
+    for (std::size_t i = 0; i + 1 < label.size(); ++i) {
+      if (label[i] != ' ' && label[i] != '_') continue;
+      std::size_t first = label[i] == ' ' ? i : i + 1, second = label.size() - i - 1;
+      if (best == std::string::npos || std::max(first, second) < longest) best = i, longest = std::max(first, second);
+    }
+    if (best != std::string::npos)
+      text = label[best] == ' ' ? label.substr(0, best) + "\n" + label.substr(best + 1)
+                                : label.substr(0, best + 1) + "\n" + label.substr(best + 1);
+  }
+  while (font > 8 && !fits(longest, font)) --font;
+  return {text, font};
+}
+
 vtkSmartPointer<vtkScalarBarActor> scalar_bar(const ColorField& f, int width, int height) {
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   if (f.kind == FieldKind::categorical) {
@@ -363,7 +388,10 @@ vtkSmartPointer<vtkScalarBarActor> scalar_bar(const ColorField& f, int width, in
   }
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(lut);
-  bar->SetTitle(f.label.c_str());
+  int font = std::max(11, height / 34);
+  double bw = std::clamp(140.0 / width, 0.08, 0.2);
+  auto [title, title_font] = fit_bar_title(f.label, (bw + 0.03) * width - 4, font);
+  bar->SetTitle(title.c_str());
   auto labels = vtkSmartPointer<vtkDoubleArray>::New();
   double range[2];
   lut->GetTableRange(range);
@@ -374,7 +402,6 @@ vtkSmartPointer<vtkScalarBarActor> scalar_bar(const ColorField& f, int width, in
   bar->SetLabelFormat(f.kind == FieldKind::categorical ? "%.0f" : "%-#.3g");
   bar->SetMaximumNumberOfColors(256);
   bar->UnconstrainedFontSizeOn();
-  int font = std::max(11, height / 34);
   for (auto* tp : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
     tp->SetColor(0.1, 0.1, 0.1);
     tp->ShadowOff();
@@ -384,10 +411,10 @@ vtkSmartPointer<vtkScalarBarActor> scalar_bar(const ColorField& f, int width, in
     tp->SetFontSize(font);
   }
   bar->GetTitleTextProperty()->BoldOn();
+  bar->GetTitleTextProperty()->SetFontSize(title_font);
   bar->SetVerticalTitleSeparation(font / 2);
   bar->SetBarRatio(0.3);
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  double bw = std::clamp(140.0 / width, 0.08, 0.2);
   bar->GetPositionCoordinate()->SetValue(1.0 - bw - 0.015, 0.12);
   bar->SetWidth(bw);
   bar->SetHeight(0.72);

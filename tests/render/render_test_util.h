@@ -2,7 +2,9 @@
 // Helpers shared by the render tests: output folder, pixel classification, expected-image comparison.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 #include <filesystem>
 #include <string>
 
@@ -38,6 +40,59 @@ long count_pixels(const Image& im, int x0, int y0, int x1, int y1, Pred pred) {
     for (int x = x0; x < x1; ++x)
       if (pred(im.at(x, y))) ++n;
   return n;
+}
+
+// The checkerboard of a domain view, measured in the image: the patch outline's extent (the darkest
+// pixels below the title) and the median lengths of the runs of equal checker colour along rows (h) and
+// columns (v), ignoring runs cut by the domain's edge and pixels of neither checker colour.
+struct CheckerMeasure {
+  int left = 0, right = 0, top = 0, bottom = 0;  // outline extent in pixels
+  double h = 0, v = 0;                           // median run lengths: a square's width and height
+  std::size_t h_runs = 0, v_runs = 0;
+};
+
+inline CheckerMeasure measure_checkerboard(const Image& im) {
+  CheckerMeasure m;
+  m.left = im.width, m.top = im.height;
+  for (int y = im.height / 8; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      auto p = im.at(x, y);
+      if (p[0] < 70 && p[1] < 70 && p[2] < 70)
+        m.left = std::min(m.left, x), m.right = std::max(m.right, x), m.top = std::min(m.top, y),
+        m.bottom = std::max(m.bottom, y);
+    }
+  auto runs = [&](bool horizontal, int fixed, int from, int to, std::vector<int>& out) {
+    auto cls = [&](int i) {
+      auto p = horizontal ? im.at(i, fixed) : im.at(fixed, i);
+      if (p[0] > 200 && p[1] > 200 && p[2] > 190 && p[0] < 250) return 0;  // light square (0.94 0.94 0.92)
+      if (p[0] > 170 && p[1] < 80 && p[2] < 80) return 1;                    // dark square (0.80 0.16 0.14)
+      return -1;
+    };
+    std::vector<int> line;
+    int cur = -2, len = 0;
+    for (int i = from; i < to; ++i) {
+      int c = cls(i);
+      if (c < 0) continue;  // a splat edge or outline: neither colour, skip
+      if (c == cur) {
+        ++len;
+      } else {
+        if (cur >= 0) line.push_back(len);
+        cur = c;
+        len = 1;
+      }
+    }
+    // The first run is cut by the edge; the last one was never pushed.
+    if (line.size() >= 2) out.insert(out.end(), line.begin() + 1, line.end());
+  };
+  std::vector<int> h, v;
+  for (int y = m.top + 20; y < m.bottom - 20; y += 7) runs(true, y, m.left, m.right, h);
+  for (int x = m.left + 20; x < m.right - 20; x += 7) runs(false, x, m.top, m.bottom, v);
+  auto median = [](std::vector<int> r) {
+    std::sort(r.begin(), r.end());
+    return r.empty() ? 0.0 : double(r[r.size() / 2]);
+  };
+  m.h = median(h), m.v = median(v), m.h_runs = h.size(), m.v_runs = v.size();
+  return m;
 }
 
 // Compares with the expected image in tests/render/data/<name>; on mismatch writes the actual image and

@@ -1,7 +1,8 @@
 // Issue 4, acceptance 2: the domain view of a parameterized torus shows a checkerboard whose squares stay
-// squares, measured in the rendered image. The parameterization is the analytic conformal one of the
-// torus of revolution (math-notes §2): θ = (u, w(v)), w(v) = 2r/√(R²−r²) · atan(√((R−r)/(R+r)) tan(v/2)).
-// TODO(render): switch to ps::param's torus parameterization once it is merged (same test, real data).
+// squares, measured in the rendered image. Here the parameterization is the analytic conformal one of
+// the torus of revolution (math-notes §2): θ = (u, w(v)), w(v) = 2r/√(R²−r²) · atan(√((R−r)/(R+r)) tan(v/2)),
+// so the image can be checked against exact sizes; test_render_param_domain.cpp does the same on the
+// parameterization ps.parameterize computes from the points.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,37 +44,6 @@ Scene torus_domain_scene(int n) {
   return s;
 }
 
-// Lengths of the runs of equal checker colour along a line of pixels, ignoring the first and last run
-// (cut by the domain's edge) and anything that is neither checker colour (lines, background).
-std::vector<int> runs(const Image& im, bool horizontal, int fixed, int from, int to) {
-  auto cls = [&](int i) {
-    auto p = horizontal ? im.at(i, fixed) : im.at(fixed, i);
-    if (p[0] > 200 && p[1] > 200 && p[2] > 190 && p[0] < 250) return 0;  // light square (0.94 0.94 0.92)
-    if (p[0] > 170 && p[1] < 80 && p[2] < 80) return 1;                    // dark square (0.80 0.16 0.14)
-    return -1;
-  };
-  std::vector<int> out;
-  int cur = -2, len = 0;
-  for (int i = from; i < to; ++i) {
-    int c = cls(i);
-    if (c < 0) continue;  // a splat edge or outline: neither colour, skip
-    if (c == cur) {
-      ++len;
-    } else {
-      if (cur >= 0) out.push_back(len);
-      cur = c;
-      len = 1;
-    }
-  }
-  if (out.size() >= 2) out.erase(out.begin());  // first run is cut by the edge; the last was never pushed
-  return out;
-}
-
-double median(std::vector<int> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 TEST(RenderDomain, CheckerboardSquaresStaySquare) {
   test::no_display();
   Scene s = torus_domain_scene(30000);
@@ -90,33 +60,17 @@ TEST(RenderDomain, CheckerboardSquaresStaySquare) {
   ASSERT_EQ(im.width, 800);
 
   // Pixels per θ unit from the patch rectangle's black outline (2π wide), below the title.
-  int left = im.width, right = 0, top = im.height, bottom = 0;
-  for (int y = im.height / 8; y < im.height; ++y)
-    for (int x = 0; x < im.width; ++x) {
-      auto p = im.at(x, y);
-      bool black = p[0] < 70 && p[1] < 70 && p[2] < 70;
-      if (black) left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
-    }
-  double px_per_unit = (right - left) / (2 * M_PI);
-  double height_units = (bottom - top) / px_per_unit;
+  test::CheckerMeasure m = test::measure_checkerboard(im);
+  double px_per_unit = (m.right - m.left) / (2 * M_PI);
+  double height_units = (m.bottom - m.top) / px_per_unit;
   // The domain is 2π × 2π r/√(R²−r²) (the torus's periods): its aspect ratio survives the view.
   EXPECT_NEAR(height_units, 2 * M_PI * r / std::sqrt(R * R - r * r), 0.03);
-
-  std::vector<int> h, v;
-  for (int y = top + 20; y < bottom - 20; y += 7) {
-    auto rr = runs(im, true, y, left, right);
-    h.insert(h.end(), rr.begin(), rr.end());
-  }
-  for (int x = left + 20; x < right - 20; x += 7) {
-    auto rr = runs(im, false, x, top, bottom);
-    v.insert(v.end(), rr.begin(), rr.end());
-  }
-  ASSERT_GT(h.size(), 100u);
-  ASSERT_GT(v.size(), 100u);
-  double mh = median(h), mv = median(v), expected = size * px_per_unit;
-  EXPECT_NEAR(mh / mv, 1.0, 0.06) << "squares are " << mh << " x " << mv << " pixels";
-  EXPECT_NEAR(mh, expected, 0.08 * expected);
-  EXPECT_NEAR(mv, expected, 0.08 * expected);
+  ASSERT_GT(m.h_runs, 100u);
+  ASSERT_GT(m.v_runs, 100u);
+  double expected = size * px_per_unit;
+  EXPECT_NEAR(m.h / m.v, 1.0, 0.06) << "squares are " << m.h << " x " << m.v << " pixels";
+  EXPECT_NEAR(m.h, expected, 0.08 * expected);
+  EXPECT_NEAR(m.v, expected, 0.08 * expected);
 }
 
 TEST(RenderDomain, ExtrasAndFieldsRender) {

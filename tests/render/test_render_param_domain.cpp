@@ -1,0 +1,89 @@
+// Issue 4, acceptance 2, on real data: a script parameterizes a torus point cloud (ps.parameterize: genus,
+// homology loops and 1-forms found from the points) and renders its parameter domain as a checkerboard;
+// the test measures the squares in the PNG. A conformal map keeps them square, and the domain's aspect
+// ratio is the torus's modulus Im τ = r/√(R²−r²) (0.577350 for R = 2, r = 1).
+#include <gtest/gtest.h>
+
+#include <lua.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/render/render.h"
+#include "render_test_util.h"
+#include "scripting/module.h"
+
+namespace ps::render {
+namespace {
+
+constexpr double R = 2, r = 1;
+
+// Runs `code` in a fresh pointshell state and returns the numeric globals it sets (NaN when unset).
+struct LuaRun {
+  std::string error;
+  double width = NAN, height = NAN, checker = NAN;
+};
+
+LuaRun run(const std::string& code) {
+  lua_State* L = luaL_newstate();
+  luaL_openlibs(L);
+  lua::open_pointshell(L, {});
+  LuaRun out;
+  if (luaL_dostring(L, code.c_str()) != LUA_OK) {
+    out.error = lua_tostring(L, -1);
+  } else {
+    auto num = [&](const char* name) {
+      lua_getglobal(L, name);
+      double v = lua_isnumber(L, -1) ? lua_tonumber(L, -1) : NAN;
+      lua_pop(L, 1);
+      return v;
+    };
+    out.width = num("domain_width"), out.height = num("domain_height"), out.checker = num("checker");
+  }
+  lua_close(L);
+  return out;
+}
+
+TEST(RenderParamDomain, CheckerboardOfParameterizedTorusStaysSquare) {
+  test::no_display();
+  const std::string file = test::out_dir() + "/param_torus_domain_checker.png";
+  std::remove(file.c_str());
+  LuaRun lua = run(R"(
+    local cloud = ps.shapes.torus{R = 2, r = 1, n = 12000, seed = 5}
+    local p = ps.parameterize(cloud)
+    local info = p:info()
+    assert(info.genus == 1 and info.patches == 1, "torus: genus " .. info.genus .. ", " .. info.patches .. " patches")
+    local lo1, hi1, lo2, hi2 = math.huge, -math.huge, math.huge, -math.huge
+    for i = 1, cloud:count() do
+      local t1, t2 = p:theta(i)
+      lo1, hi1 = math.min(lo1, t1), math.max(hi1, t1)
+      lo2, hi2 = math.min(lo2, t2), math.max(hi2, t2)
+    end
+    domain_width, domain_height = hi1 - lo1, hi2 - lo2
+    local image = ps.render(p, {view = "domain", color = "checkerboard", width = 800, height = 500,
+                                checker_size = domain_width / 16, file = ")" + file + R"("})
+    checker = image.checker_size
+  )");
+  ASSERT_EQ(lua.error, "");
+  // The data: the fundamental domain's sides are the torus's periods, in the ratio Im τ.
+  EXPECT_NEAR(lua.height / lua.width, r / std::sqrt(R * R - r * r), 0.005 * 0.57735);
+  EXPECT_NEAR(lua.checker, lua.width / 16, 1e-12);
+
+  // The image: squares of the requested size, as wide as tall.
+  Image im = read_png(file);
+  ASSERT_EQ(im.width, 800);
+  ASSERT_EQ(im.height, 500);
+  test::CheckerMeasure m = test::measure_checkerboard(im);
+  ASSERT_GT(m.h_runs, 100u);
+  ASSERT_GT(m.v_runs, 100u);
+  double px_per_unit = (m.right - m.left) / lua.width;
+  EXPECT_NEAR((m.bottom - m.top) / px_per_unit, lua.height, 0.02 * lua.height);
+  double expected = lua.checker * px_per_unit;
+  EXPECT_NEAR(m.h / m.v, 1.0, 0.06) << "squares are " << m.h << " x " << m.v << " pixels";
+  EXPECT_NEAR(m.h, expected, 0.08 * expected);
+  EXPECT_NEAR(m.v, expected, 0.08 * expected);
+}
+
+}  // namespace
+}  // namespace ps::render
