@@ -20,6 +20,89 @@ std::string describe(int patch, const Vec2& theta) {
   return buf;
 }
 
+// Where the cloud actually is. A patch rectangle need not be covered by the points: a disk mapped into its
+// bounding rectangle (the opened bunny's single chart, paper Fig. 4) leaves ragged empty margins. Leaves
+// there are not material: they get no quadrature, and no node unless they touch material (one ring of
+// "ghost" nodes outside a ragged boundary gives the points there nodes on both sides, as the widened
+// supports do at a straight free side). An empty leaf with material across all four sides is a gap in the
+// sampling, not outside the surface, and stays material. In leaves at a ragged boundary, Gauss points
+// farther than max(½ cell, 1.5 point spacings) from every cloud point of the leaf and its neighbours lie
+// outside the surface and are dropped. A fully covered rectangle is left exactly as it was, and so is a cloud
+// with fewer than 4 points per occupied leaf (too sparse: the fit reports it).
+struct Occupancy {
+  bool full = true;
+  std::vector<char> material, node, boundary;       // per cell index
+  std::vector<std::vector<int>> held;               // cloud points per leaf
+};
+
+Occupancy occupancy(const Quadtree& tree, const param::Parameterization& param) {
+  Occupancy o;
+  const std::size_t n = tree.cells().size();
+  o.held.assign(n, {});
+  o.material.assign(n, 0);
+  o.node.assign(n, 0);
+  o.boundary.assign(n, 0);
+  for (std::size_t p = 0; p < param.theta.size(); ++p) {
+    const int leaf = tree.locate(param.patch[p], param.theta[p]);
+    if (leaf >= 0) o.held[std::size_t(leaf)].push_back(int(p));
+  }
+  const std::vector<int> leaves = tree.leaves();
+  std::size_t occupied = 0;
+  for (int c : leaves) {
+    o.material[std::size_t(c)] = !o.held[std::size_t(c)].empty();
+    occupied += o.material[std::size_t(c)] ? 1 : 0;
+  }
+  // A cloud with about one point per occupied leaf is too sparse for the tree, not a ragged chart: leave the
+  // tree whole so the reference fit names the problem ("influences no cloud point").
+  if (param.theta.size() < 4 * occupied) {
+    std::fill(o.material.begin(), o.material.end(), 1);
+    std::fill(o.node.begin(), o.node.end(), 1);
+    return o;
+  }
+  for (int c : leaves) {
+    if (o.material[std::size_t(c)]) continue;
+    bool enclosed = true;
+    for (int side = 0; side < 4 && enclosed; ++side) {
+      const std::vector<int> a = tree.neighbours_across(c, side);
+      bool any = a.empty();  // a free patch side encloses too
+      for (int b : a) any = any || !o.held[std::size_t(b)].empty();
+      enclosed = any;
+    }
+    if (enclosed) o.material[std::size_t(c)] = 2;  // a sampling gap
+  }
+  for (int c : leaves) {
+    if (o.material[std::size_t(c)]) {
+      o.node[std::size_t(c)] = 1;
+      continue;
+    }
+    o.full = false;
+    for (int b : tree.edge_neighbours(c))
+      if (o.material[std::size_t(b)]) {
+        o.node[std::size_t(c)] = 1;
+        o.boundary[std::size_t(b)] = 1;
+      }
+  }
+  return o;
+}
+
+// Whether a Gauss point of a ragged-boundary leaf lies on the sampled surface (Occupancy).
+bool on_surface(const Quadtree& tree, const Occupancy& o, const param::Parameterization& param, int leaf,
+                const Vec2& theta) {
+  const Cell& cell = tree.cell(leaf);
+  std::vector<int> around = {leaf};
+  for (int b : tree.edge_neighbours(leaf))
+    if (tree.cell(b).patch == cell.patch) around.push_back(b);
+  // The point spacing from the fullest leaf around (a ragged leaf is only partly covered).
+  double spacing = std::numeric_limits<double>::infinity();
+  for (int c : around)
+    if (!o.held[std::size_t(c)].empty())
+      spacing = std::min(spacing, std::sqrt(tree.cell(c).size.prod() / double(o.held[std::size_t(c)].size())));
+  for (int c : around)
+    for (int p : o.held[std::size_t(c)])
+      if ((param.theta[std::size_t(p)] - theta).norm() <= 0.7 * spacing) return true;
+  return false;
+}
+
 }  // namespace
 
 // === Nodes
@@ -276,6 +359,15 @@ Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Paramet
   d.eta = options.eta > 0 ? options.eta : default_eta(options.basis);
   d.tree = std::move(tree);
   d.nodes = place_nodes(d.tree, param, options.basis, d.eta, options.boundary_margin);
+  const Occupancy occupied = occupancy(d.tree, param);
+  if (!occupied.full) {
+    const std::size_t all = d.nodes.size();
+    d.nodes.erase(std::remove_if(d.nodes.begin(), d.nodes.end(),
+                                 [&](const Node& n) { return !occupied.node[std::size_t(n.cell)]; }),
+                  d.nodes.end());
+    log::detail("shell: the cloud leaves part of the patch rectangles empty: " + std::to_string(all - d.nodes.size()) +
+                " of " + std::to_string(all) + " leaves carry no node");
+  }
   MlsOptions mls;
   mls.basis = options.basis;
   mls.weight = options.weight;
@@ -283,7 +375,15 @@ Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Paramet
   d.shape_functions = ShapeFunctions(d.nodes, param, mls);
 
   // Quadrature points on the leaf cells, with their shape values (what assembly uses every step).
-  const std::vector<CellPoint> points = leaf_quadrature(d.tree, options.quadrature_order);
+  std::vector<CellPoint> points = leaf_quadrature(d.tree, options.quadrature_order);
+  if (!occupied.full)
+    points.erase(std::remove_if(points.begin(), points.end(),
+                                [&](const CellPoint& q) {
+                                  if (!occupied.material[std::size_t(q.cell)]) return true;
+                                  return occupied.boundary[std::size_t(q.cell)] &&
+                                         !on_surface(d.tree, occupied, param, q.cell, q.theta);
+                                }),
+                 points.end());
   d.quadrature.resize(points.size());
   const double t_shapes = log::now();
   {

@@ -68,6 +68,8 @@ class Quadtree {
   int locate(int patch, const Vec2& theta) const;
   // Leaves sharing an edge (or part of one) with the leaf, including across seams.
   std::vector<int> edge_neighbours(int leaf) const;
+  // The same across one side (0: θ1 min, 1: θ1 max, 2: θ2 min, 3: θ2 max); empty at a free patch side.
+  std::vector<int> neighbours_across(int leaf, int side) const { return across(leaf, side, 3); }
 
  private:
   friend struct QuadtreeBuilder;

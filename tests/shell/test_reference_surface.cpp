@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/pointcloud/cloud.h"
+
 #include "core/common/error.h"
 #include "core/shell/discretization.h"
 #include "tests/shell/analytic_param.h"
@@ -115,6 +117,43 @@ TEST(ReferenceSurface, CloudPointsInterpolateNodalMotion) {
   const ShapeValues e = d.evaluate(s.param.patch[7], s.param.theta[7]);
   EXPECT_EQ(e.nodes, v[1].nodes);
   EXPECT_LT((e.N - v[1].N).norm(), 1e-14);
+}
+
+// A chart that does not fill its rectangle (the opened bunny's disk in its bounding rectangle): the points of
+// a plate inside the disk of radius 0.5, the patch the whole square. The empty corners get no quadrature and
+// no node beyond one ghost ring; the quadrature then integrates the disk, and the plane is still exact.
+TEST(ReferenceSurface, ChartWithEmptyCornersIntegratesOnlyTheCloud) {
+  auto full = testing::plate(1, 1, 8000);
+  Points disk;
+  for (const Vec3& x : full.cloud->positions())
+    if (x.norm() <= 0.5) disk.push_back(x);
+  auto s = testing::plate(1, 1, 8000);  // the same parameterization rebuilt on the disk's points
+  s.param.theta.clear();
+  s.param.patch.clear();
+  s.param.lambda.clear();
+  s.param.patches[0].points.clear();
+  for (std::size_t i = 0; i < disk.size(); ++i) {
+    s.param.theta.emplace_back(disk[i].x(), disk[i].y());
+    s.param.patch.push_back(0);
+    s.param.lambda.push_back(1.0);
+    s.param.patches[0].points.push_back(int(i));
+  }
+  const pointcloud::Cloud cloud(disk);
+  const Discretization d = discretize(cloud, s.param, options(400));
+  const int leaves = d.tree.leaf_count();
+  std::printf("disk chart: %d of %d leaves carry nodes, %zu Gauss points, fit rms %.2g\n", d.node_count(), leaves,
+              d.quadrature.size(), d.fit.rms);
+  EXPECT_LT(d.node_count(), leaves);               // the far corners have no nodes
+  EXPECT_GT(d.node_count(), int(0.785 * leaves));  // but the disk and one ring around it do
+  double area = 0;
+  for (const QuadraturePoint& q : d.quadrature) {
+    area += q.weight;
+    EXPECT_LT(q.theta.norm(), 0.5 + 0.1);  // no Gauss point far outside the cloud
+  }
+  EXPECT_NEAR(area, M_PI / 4, 0.03 * M_PI / 4);
+  EXPECT_LT(d.fit.rms, 1e-9);  // a plane is still reproduced (ghost nodes are fitted by extrapolation)
+  for (const QuadraturePoint& q : d.quadrature)
+    EXPECT_LT((d.reference_position(q.shape) - Vec3(q.theta.x(), q.theta.y(), 0)).norm(), 1e-7);
 }
 
 TEST(ReferenceSurface, TooSparseACloudIsAClearError) {
