@@ -50,10 +50,12 @@ int env_int(const char* name, int fallback) { return std::getenv(name) ? std::at
 
 }  // namespace
 
-TEST(ShellNonlinear, CantileverRolledUpByEndMoment) {
+namespace {
+
+// Rolls the strip up by M = ratio · M_max in `steps` load steps and checks the tip against the analytic
+// circle arc within 1 % of L. PS_ROLL_NODES / PS_ROLL_POINTS / PS_NOLS / PS_VERBOSE for experiments.
+void roll_up(double ratio, int steps) {
   const double L = 12, EI = 100, Mmax = 2 * M_PI * EI / L;
-  const double ratio = env_int("PS_ROLL_PERCENT", 25) / 100.0;
-  const int steps = env_int("PS_ROLL_STEPS", 5);
   if (std::getenv("PS_VERBOSE")) ps::log::set_level(ps::log::Level::verbose);
   Strip st = strip(L, env_int("PS_ROLL_POINTS", 1500));
   Shell s(*st.shape.cloud, st.shape.param, strip_options(env_int("PS_ROLL_NODES", 160)));
@@ -69,6 +71,18 @@ TEST(ShellNonlinear, CantileverRolledUpByEndMoment) {
   EXPECT_NEAR(d.x(), u_ref, 1e-2 * L);
   EXPECT_NEAR(d.z(), w_ref, 1e-2 * L);
 }
+
+}  // namespace
+
+TEST(ShellNonlinear, CantileverRolledUpByEndMoment) {
+  roll_up(env_int("PS_ROLL_PERCENT", 25) / 100.0, env_int("PS_ROLL_STEPS", 5));
+}
+
+// Half and full roll-up (benchmarks.md: M/M_max = 0.5 and 1.0, a closed circle), at the same load increment
+// per step (0.05 M_max; 0.1 fails to converge in the first step). 160 nodes: measured 0.5 → tip (−12.01, 7.63),
+// 1.0 → (−11.971, −0.001), 207 Newton iterations, 10.8 s user on one core.
+TEST(ShellNonlinear, CantileverRolledUpHalfWay) { roll_up(0.5, 10); }
+TEST(ShellNonlinear, CantileverRolledIntoACircle) { roll_up(1.0, 20); }
 
 TEST(ShellNonlinear, LoadTangentsMatchFiniteDifferences) {
   // Edge couple and follower pressure: ∂f_ext/∂u against central differences at a deformed state.
