@@ -3,7 +3,8 @@
 -- soft material (Young's modulus 5e7 and 1e7). Same opening and parameterization as Fig. 4 / scenario 203:
 -- holes at the two ear tips and the bottom, one chart of the disk with its two boundary forms combined.
 -- The chart does not fill its rectangle (ragged margins): the discretization keeps nodes and quadrature where
--- the cloud is (docs/shell.md "Charts that do not fill their rectangle").
+-- the cloud is (docs/shell.md "Charts that do not fill their rectangle"). Known limit: the chart's cut curve
+-- is not opened in θ, so the shell is glued across it (reference fit rms 2 % of the size; docs/shell.md).
 --   pointshell scripts/303_bunny_fig7.lua [bunny00.off]
 -- Writes out/bunny_fig7_E5e7.pvd (+ frames) and out/bunny_fig7_E1e7.pvd, and the stress images
 -- out/bunny_fig7_E5e7.png, out/bunny_fig7_E1e7.png (and *_displacement.png).
