@@ -124,7 +124,9 @@ std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterizatio
 // Builds everything from the cloud and its parameterization (timed; logs counts and the fit error).
 Discretization discretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,
                           const DiscretizationOptions& options);
-// Rebuilds on a modified tree (after Quadtree::split during fracture): same options, new nodes.
+// Rebuilds on a modified tree (after Quadtree::split during fracture): same options, new nodes. Where the
+// cloud leaves part of a patch rectangle empty (a ragged chart), leaves there get no quadrature and no node
+// unless they touch the cloud: nodes are then a subset of the leaves (Node::cell says which).
 Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Parameterization& param,
                             const DiscretizationOptions& options, Quadtree tree);
 
