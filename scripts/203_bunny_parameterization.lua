@@ -24,5 +24,8 @@ for k, q in ipairs(p:periods()) do print(string.format("period around boundary %
 print(string.format("parameterize: %.2f s wall, %.2f s cpu (paper: 99.85 s for 50,002 points)", wall, cpu))
 assert(info.genus == 0 and info.boundaries == 3 and info.forms == 2, "wrong topology")
 assert(info.zeros == 1, "the combined form must have 2g - 2 + b = 1 zero")
+-- Measured 1.133 / 1.211 (docs/param.md): 1.356 / 2.107 before the slit bands were kept on the surface
+-- (the Euclidean band reached through the ears to their back faces).
+assert(d.mean < 1.18 and d.p95 < 1.3, string.format("distortion mean %.3f p95 %.3f above 1.18 / 1.3", d.mean, d.p95))
 p:export("out/bunny_param.vtp")
 print("wrote out/bunny_param.vtp (theta, lambda, distortion, zero, omega1, omega2, form1, form2)")

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <random>
 #include <string>
 
@@ -10,10 +13,54 @@
 #include "core/param/critical_points.h"
 #include "core/param/integrate.h"
 #include "core/param/path_cut.h"
+#include "core/pointcloud/knn.h"
 
 namespace ps::param {
 
 namespace {
+// cut_along_path labels every point within `band` (Euclidean) of the path. Where the surface is thinner
+// than the band — the bunny's ears: a sheet a few spacings thick, band ≈ 12 spacings — that reaches
+// through to the opposite face and labels points there whose "side" has nothing to do with this cut: the
+// periodic solve then jumps across a spurious interface ending in the middle of the surface (a source of
+// error, θ2 ragged by whole periods). Keep only the labels of points reached from the path through the
+// neighbour graph within a geodesic distance of 1.5 × band (through the surface, not through the air).
+void keep_band_on_the_surface(const pointcloud::Cloud& cloud, const std::vector<int>& path, Cut& cut) {
+  const std::size_t n = cloud.size();
+  const int k = 8;
+  const pointcloud::Neighbours& nb = cloud.neighbours(k);
+  std::vector<std::vector<std::pair<int, double>>> adj(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < k; ++a) {
+      const int j = nb.of(i)[a];
+      adj[i].emplace_back(j, nb.dist_of(i)[a]);
+      adj[std::size_t(j)].emplace_back(int(i), nb.dist_of(i)[a]);
+    }
+  const double limit = 1.5 * cut.band;
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  for (int s : path) dist[std::size_t(s)] = 0, q.push({0.0, s});
+  while (!q.empty()) {
+    auto [d, i] = q.top();
+    q.pop();
+    if (d > dist[std::size_t(i)]) continue;
+    for (auto [j, w] : adj[std::size_t(i)])
+      if (d + w < dist[std::size_t(j)] && d + w <= limit) {
+        dist[std::size_t(j)] = d + w;
+        q.push({d + w, j});
+      }
+  }
+  Points at;
+  for (int s : path) at.push_back(cloud.position(std::size_t(s)));
+  const pointcloud::KdTree near(at);
+  const Points& nrm = cloud.normals();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cut.side[i]) continue;
+    const int s = path[std::size_t(near.nearest(cloud.position(i)))];
+    if (!(dist[i] <= limit) || nrm[i].dot(nrm[std::size_t(s)]) < 0.5) cut.side[i] = 0;
+  }
+}
+
 double uniformity(const std::vector<Points>& basis, const Eigen::VectorXd& w, const std::vector<double>& c,
                   const std::vector<std::size_t>& sample) {
   std::vector<std::pair<double, double>> v;  // (log |ω|², weight)
@@ -129,7 +176,9 @@ FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& l
   // θ2: cut from every loop l ≥ 1 to loop 0; one unknown period per cut.
   const double band = stencil_band(cloud, std::max(lap.k, grad.k()));
   for (std::size_t l = 1; l < b; ++l) {
-    out.slit_cuts.push_back(cut_along_path(cloud, shortest_path(cloud, 8, loops[l], loops[0]), band));
+    const std::vector<int> path = shortest_path(cloud, 8, loops[l], loops[0]);
+    out.slit_cuts.push_back(cut_along_path(cloud, path, band));
+    keep_band_on_the_surface(cloud, path, out.slit_cuts.back());
   }
   Eigen::VectorXd theta2;
   std::vector<double> P;
