@@ -14,17 +14,23 @@ namespace {
 constexpr char kMagic[] = "pointshell-param\n";
 constexpr std::uint32_t kVersion = 1;
 
+// Save and load visit the same field list (fields() below) with a Writer or a Reader, so the two
+// directions cannot drift apart. Numbers, fixed-size Eigen vectors and Seam (fixed-size Eigen members)
+// are stored bytewise; vectors as a count and their elements; a Reader checks each count against a limit.
 struct Writer {
   std::ofstream& s;
   template <class T>
   void pod(const T& v) {
-    // Plain data: numbers, fixed-size Eigen vectors and Seam (fixed-size Eigen members), stored bytewise.
     s.write(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
-  void vec(const std::vector<T>& v) {
+  void vec(const std::vector<T>& v, std::uint64_t /*limit*/) {
     pod(std::uint64_t(v.size()));
     if (!v.empty()) s.write(reinterpret_cast<const char*>(v.data()), std::streamsize(sizeof(T) * v.size()));
+  }
+  template <class T>
+  void size(const std::vector<T>& v, std::uint64_t /*limit*/) {
+    pod(std::uint64_t(v.size()));
   }
   void str(const std::string& t) {
     pod(std::uint64_t(t.size()));
@@ -37,9 +43,13 @@ struct Reader {
   const std::string& path;
   void fail() const { throw Error("load_param: " + path + " is truncated or damaged"); }
   template <class T>
+  void pod(T& v) {
+    if (!s.read(reinterpret_cast<char*>(&v), sizeof(T))) fail();
+  }
+  template <class T>
   T pod() {
     T v{};
-    if (!s.read(reinterpret_cast<char*>(&v), sizeof(T))) fail();
+    pod(v);
     return v;
   }
   std::uint64_t count(std::uint64_t limit) {
@@ -48,17 +58,62 @@ struct Reader {
     return n;
   }
   template <class T>
-  std::vector<T> vec(std::uint64_t limit) {
-    std::vector<T> v(count(limit));
+  void vec(std::vector<T>& v, std::uint64_t limit) {
+    v.resize(count(limit));
     if (!v.empty() && !s.read(reinterpret_cast<char*>(v.data()), std::streamsize(sizeof(T) * v.size()))) fail();
-    return v;
   }
-  std::string str() {
-    std::string t(count(1 << 20), '\0');
+  template <class T>
+  void size(std::vector<T>& v, std::uint64_t limit) {
+    v.resize(count(limit));
+  }
+  void str(std::string& t) {
+    t.assign(count(1 << 20), '\0');
     if (!t.empty() && !s.read(t.data(), std::streamsize(t.size()))) fail();
-    return t;
   }
 };
+
+// Everything after the header (magic, version, fingerprint, point count N), in file order. P is
+// Parameterization (load) or const Parameterization (save).
+template <class IO, class P>
+void fields(IO& io, P& p, std::uint64_t N) {
+  static_assert(sizeof(int) == 4, "the file stores int fields as 32 bits");
+  const std::uint64_t small = 1 << 16;
+  io.pod(p.genus);
+  io.pod(p.boundaries);
+  io.pod(p.forms);
+  io.pod(p.k);
+  io.str(p.laplacian);
+  io.vec(p.theta, N);
+  io.vec(p.patch, N);
+  io.vec(p.lambda, N);
+  io.vec(p.distortion, N);
+  io.pod(p.distortion_mean);
+  io.pod(p.distortion_p95);
+  io.pod(p.distortion_max);
+  io.vec(p.zeros, N);
+  io.vec(p.omega1, N);
+  io.vec(p.omega2, N);
+  io.vec(p.periods, small);
+  io.vec(p.combination, small);
+  io.size(p.basis, small);
+  for (auto& b : p.basis) io.vec(b, N);
+  io.size(p.patches, N);
+  for (auto& q : p.patches) {
+    Vec2 lo = q.domain.min(), hi = q.domain.max();
+    io.pod(lo);
+    io.pod(hi);
+    if constexpr (!std::is_const_v<P>) q.domain = Eigen::AlignedBox2d(lo, hi);
+    io.vec(q.points, N);
+    io.str(q.kind);
+  }
+  io.vec(p.seams, small);
+  io.pod(p.seconds);
+  io.size(p.stage_seconds, small);
+  for (auto& [name, t] : p.stage_seconds) {
+    io.str(name);
+    io.pod(t);
+  }
+}
 }  // namespace
 
 void save_param(const std::string& path, const Parameterization& p) {
@@ -70,39 +125,7 @@ void save_param(const std::string& path, const Parameterization& p) {
     w.pod(kVersion);
     w.pod(p.fingerprint);
     w.pod(std::uint64_t(p.theta.size()));
-    w.pod(std::int32_t(p.genus));
-    w.pod(std::int32_t(p.boundaries));
-    w.pod(std::int32_t(p.forms));
-    w.pod(std::int32_t(p.k));
-    w.str(p.laplacian);
-    w.vec(p.theta);
-    w.vec(p.patch);
-    w.vec(p.lambda);
-    w.vec(p.distortion);
-    w.pod(p.distortion_mean);
-    w.pod(p.distortion_p95);
-    w.pod(p.distortion_max);
-    w.vec(p.zeros);
-    w.vec(p.omega1);
-    w.vec(p.omega2);
-    w.vec(p.periods);
-    w.vec(p.combination);
-    w.pod(std::uint64_t(p.basis.size()));
-    for (const auto& b : p.basis) w.vec(b);
-    w.pod(std::uint64_t(p.patches.size()));
-    for (const Patch& q : p.patches) {
-      w.pod(q.domain.min());
-      w.pod(q.domain.max());
-      w.vec(q.points);
-      w.str(q.kind);
-    }
-    w.vec(p.seams);
-    w.pod(p.seconds);
-    w.pod(std::uint64_t(p.stage_seconds.size()));
-    for (const auto& [name, t] : p.stage_seconds) {
-      w.str(name);
-      w.pod(t);
-    }
+    fields(w, p, p.theta.size());
     f.write(kMagic, std::streamsize(std::strlen(kMagic)));  // trailer: detects truncation
     require(bool(f), "save: writing " + path + " failed");
   });
@@ -125,40 +148,8 @@ Parameterization load_param(const std::string& path, const pointcloud::Cloud& cl
           "load_param: " + path + " was computed for another cloud (" + std::to_string(n) + " points, fingerprint " +
               std::to_string(p.fingerprint) + "; this cloud has " + std::to_string(cloud.size()) + " points, fingerprint " +
               std::to_string(cloud.fingerprint()) + "); parameterize this cloud instead");
-  const std::uint64_t N = n, small = 1 << 16;
-  p.genus = r.pod<std::int32_t>();
-  p.boundaries = r.pod<std::int32_t>();
-  p.forms = r.pod<std::int32_t>();
-  p.k = r.pod<std::int32_t>();
-  p.laplacian = r.str();
-  p.theta = r.vec<Vec2>(N);
-  p.patch = r.vec<int>(N);
-  p.lambda = r.vec<double>(N);
-  p.distortion = r.vec<double>(N);
-  p.distortion_mean = r.pod<double>();
-  p.distortion_p95 = r.pod<double>();
-  p.distortion_max = r.pod<double>();
-  p.zeros = r.vec<int>(N);
-  p.omega1 = r.vec<Vec3>(N);
-  p.omega2 = r.vec<Vec3>(N);
-  p.periods = r.vec<std::array<double, 2>>(small);
-  p.combination = r.vec<double>(small);
-  p.basis.resize(r.count(small));
-  for (auto& b : p.basis) b = r.vec<Vec3>(N);
-  p.patches.resize(r.count(N));
-  for (Patch& q : p.patches) {
-    const Vec2 lo = r.pod<Vec2>(), hi = r.pod<Vec2>();
-    q.domain = Eigen::AlignedBox2d(lo, hi);
-    q.points = r.vec<int>(N);
-    q.kind = r.str();
-  }
-  p.seams = r.vec<Seam>(small);
-  p.seconds = r.pod<double>();
-  p.stage_seconds.resize(r.count(small));
-  for (auto& [name, t] : p.stage_seconds) {
-    name = r.str();
-    t = r.pod<double>();
-  }
+  const std::uint64_t N = n;
+  fields(r, p, N);
   if (!f.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0) r.fail();
   require(p.theta.size() == N && p.patch.size() == N && p.lambda.size() == N, "load_param: " + path + " is incomplete");
   for (int z : p.zeros) require(z >= 0 && std::uint64_t(z) < N, "load_param: " + path + " is damaged (zero index)");
