@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include <nanoflann.hpp>
 
@@ -78,27 +79,36 @@ Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k) {
   nb.index.resize(n * std::size_t(k));
   nb.dist.resize(n * std::size_t(k));
   const std::size_t kk = std::min(std::size_t(k) + 1, tree.size());
-  std::vector<std::size_t> idx(kk);
-  std::vector<double> d2(kk);
   // Queries in the kd-tree's own point order when it holds these points (consecutive queries visit the
   // same leaves: 200k torus points, k = 30, 4.4 s -> 1.7 s wall under load 10), else in input order; each
   // row is the same either way. No allocation per query.
   const auto& order = tree.impl_->tree.vAcc;
   const bool tree_order = order.size() == n;
+  // Queries are independent and the tree is read-only: large clouds split them over the cores (rows are
+  // disjoint). The figures of docs/BENCHMARKS.md that say "one core" are process CPU time.
+  const unsigned threads = n < 20000 ? 1u : std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
   Progress progress("neighbours", n);
-  for (std::size_t q = 0; q < n; ++q) {
-    if ((q & 4095) == 0) progress.update(q);
-    const std::size_t i = tree_order ? std::size_t(order[q]) : q;
-    const std::size_t found = tree.impl_->tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
-    // Drop the point itself (it is first unless duplicates exist: remove by index).
-    int w = 0;
-    for (std::size_t j = 0; j < found && w < k; ++j) {
-      if (idx[j] == i) continue;
-      nb.index[i * std::size_t(k) + std::size_t(w)] = int(idx[j]);
-      nb.dist[i * std::size_t(k) + std::size_t(w)] = std::sqrt(d2[j]);
-      ++w;
+  auto query = [&](std::size_t from, std::size_t to, bool report) {
+    std::vector<std::size_t> idx(kk);
+    std::vector<double> d2(kk);
+    for (std::size_t q = from; q < to; ++q) {
+      if (report && ((q - from) & 4095) == 0) progress.update((q - from) * threads);
+      const std::size_t i = tree_order ? std::size_t(order[q]) : q;
+      const std::size_t found = tree.impl_->tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
+      // Drop the point itself (it is first unless duplicates exist: remove by index).
+      int w = 0;
+      for (std::size_t j = 0; j < found && w < k; ++j) {
+        if (idx[j] == i) continue;
+        nb.index[i * std::size_t(k) + std::size_t(w)] = int(idx[j]);
+        nb.dist[i * std::size_t(k) + std::size_t(w)] = std::sqrt(d2[j]);
+        ++w;
+      }
     }
-  }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(query, n * t / threads, n * (t + 1) / threads, false);
+  query(0, n / threads, true);
+  for (auto& th : pool) th.join();
   return nb;
 }
 

@@ -25,8 +25,6 @@ class KdTree {
 
  private:
   friend Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k);
-// The first k columns of a wider table (same points): the k nearest are the first k of the k' nearest.
-Neighbours truncate_neighbours(const Neighbours& wider, int k);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

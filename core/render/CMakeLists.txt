@@ -10,10 +10,10 @@ add_library(ps_render STATIC
   image.cpp
   render.cpp
   plot.cpp)
-target_include_directories(ps_render SYSTEM PRIVATE ${PS_OSMESA_INCLUDE_DIR} ${NANOFLANN_INCLUDE_DIR})
+target_include_directories(ps_render SYSTEM PRIVATE ${PS_OSMESA_INCLUDE_DIR})
 # libOSMesa first: it must precede VTK's libOpenGL in the link line (see glx_shim.cpp).
 target_link_libraries(ps_render
-  PUBLIC ${PS_OSMESA_LIBRARY} ps_common ps_io
+  PUBLIC ${PS_OSMESA_LIBRARY} ps_common ps_io ps_pointcloud
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
     VTK::RenderingContextOpenGL2 VTK::ChartsCore VTK::ViewsContext2D VTK::IOImage VTK::FiltersSources
     VTK::FiltersCore VTK::FiltersGeneral VTK::CommonCore VTK::CommonDataModel Threads::Threads

@@ -9,25 +9,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nanoflann.hpp>
 #include <mutex>
-#include <thread>
 
 #include "core/common/error.h"
+#include "core/pointcloud/knn.h"
 
 namespace ps::render {
-
-namespace {
-struct CloudAdaptor {
-  const Points& pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][int(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>, CloudAdaptor, 3,
-                                                 std::size_t>;
-}  // namespace
 
 namespace {
 
@@ -63,30 +50,10 @@ std::vector<double> kth_neighbour_distance(const Points& points, int k) {
     std::lock_guard<std::mutex> lock(mutex);
     if (cache.hash == hash && cache.n == n && cache.k == k) return cache.d;
   }
-  std::vector<double> out(n, 0.0);
-  const std::size_t kk = std::size_t(k) + 1;  // + the point itself
-  CloudAdaptor adaptor{points};
-  Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
-  // Queries are independent: split them over the cores (the tree is read-only). They run in the tree's
-  // own point order, so consecutive queries touch the same nodes: 3.4× faster than input order on a
-  // randomly ordered 200,000-point torus (1.20 → 0.35 s, one thread).
-  const auto& order = tree.vAcc;
-  auto query = [&](std::size_t from, std::size_t to) {
-    std::vector<std::size_t> idx(kk);
-    std::vector<double> d2(kk);
-    for (std::size_t o = from; o < to; ++o) {
-      std::size_t i = order[o];
-      std::size_t found = tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
-      out[i] = found ? std::sqrt(d2[found - 1]) : 0.0;
-    }
-  };
-  unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-  if (n < 20000) threads = 1;
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(query, n * t / threads, n * (t + 1) / threads);
-  query(0, n / threads);
-  for (auto& th : pool) th.join();
+  // The k-th column of the cloud's neighbour table (core/pointcloud/knn: tree-ordered, threaded queries).
+  pointcloud::Neighbours nb = pointcloud::compute_neighbours(pointcloud::KdTree(points), points, k);
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = nb.dist_of(i)[k - 1];
   std::lock_guard<std::mutex> lock(mutex);
   cache = {hash, n, k, out};
   return out;
@@ -95,21 +62,8 @@ std::vector<double> kth_neighbour_distance(const Points& points, int k) {
 std::vector<int> nearest_neighbours(const Points& points, int k) {
   const std::size_t n = points.size();
   k = std::max(0, std::min<int>(k, int(n) - 1));
-  std::vector<int> out(n * std::size_t(k), -1);
-  if (k == 0) return out;
-  const std::size_t kk = std::size_t(k) + 1;
-  CloudAdaptor adaptor{points};
-  Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
-  std::vector<std::size_t> idx(kk);
-  std::vector<double> d2(kk);
-  for (std::size_t i : tree.vAcc) {  // tree order: cache-friendly (see kth_neighbour_distance)
-    std::size_t found = tree.knnSearch(points[i].data(), kk, idx.data(), d2.data());
-    std::size_t m = 0;
-    for (std::size_t j = 0; j < found && m < std::size_t(k); ++j)
-      if (idx[j] != i) out[i * std::size_t(k) + m++] = int(idx[j]);
-  }
-  return out;
+  if (k == 0) return std::vector<int>(n * std::size_t(k), -1);
+  return pointcloud::compute_neighbours(pointcloud::KdTree(points), points, k).index;
 }
 
 vtkSmartPointer<vtkPolyData> make_splats(const Points& points, const Points& normals, const std::vector<double>& radii,

@@ -4,52 +4,24 @@
 // ratio is the torus's modulus Im τ = r/√(R²−r²) (0.577350 for R = 2, r = 1).
 #include <gtest/gtest.h>
 
-#include <lua.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "core/render/render.h"
+#include "lua_test_util.h"
 #include "render_test_util.h"
-#include "scripting/module.h"
 
 namespace ps::render {
 namespace {
 
 constexpr double R = 2, r = 1;
 
-// Runs `code` in a fresh pointshell state and returns the numeric globals it sets (NaN when unset).
-struct LuaRun {
-  std::string error;
-  double width = NAN, height = NAN, checker = NAN;
-};
-
-LuaRun run(const std::string& code) {
-  lua_State* L = luaL_newstate();
-  luaL_openlibs(L);
-  lua::open_pointshell(L, {});
-  LuaRun out;
-  if (luaL_dostring(L, code.c_str()) != LUA_OK) {
-    out.error = lua_tostring(L, -1);
-  } else {
-    auto num = [&](const char* name) {
-      lua_getglobal(L, name);
-      double v = lua_isnumber(L, -1) ? lua_tonumber(L, -1) : NAN;
-      lua_pop(L, 1);
-      return v;
-    };
-    out.width = num("domain_width"), out.height = num("domain_height"), out.checker = num("checker");
-  }
-  lua_close(L);
-  return out;
-}
-
 TEST(RenderParamDomain, CheckerboardOfParameterizedTorusStaysSquare) {
   test::no_display();
   const std::string file = test::out_dir() + "/param_torus_domain_checker.png";
   std::remove(file.c_str());
-  LuaRun lua = run(R"(
+  test::LuaRun lua = test::run_lua(R"(
     local cloud = ps.shapes.torus{R = 2, r = 1, n = 12000, seed = 5}
     local p = ps.parameterize(cloud)
     local info = p:info()
@@ -64,11 +36,13 @@ TEST(RenderParamDomain, CheckerboardOfParameterizedTorusStaysSquare) {
     local image = ps.render(p, {view = "domain", color = "checkerboard", width = 800, height = 500,
                                 checker_size = domain_width / 16, file = ")" + file + R"("})
     checker = image.checker_size
-  )");
+  )", {"domain_width", "domain_height", "checker"});
   ASSERT_EQ(lua.error, "");
+  const double width = lua.globals["domain_width"], height = lua.globals["domain_height"],
+               checker = lua.globals["checker"];
   // The data: the fundamental domain's sides are the torus's periods, in the ratio Im τ.
-  EXPECT_NEAR(lua.height / lua.width, r / std::sqrt(R * R - r * r), 0.005 * 0.57735);
-  EXPECT_NEAR(lua.checker, lua.width / 16, 1e-12);
+  EXPECT_NEAR(height / width, r / std::sqrt(R * R - r * r), 0.005 * 0.57735);
+  EXPECT_NEAR(checker, width / 16, 1e-12);
 
   // The image: squares of the requested size, as wide as tall.
   Image im = read_png(file);
@@ -77,9 +51,9 @@ TEST(RenderParamDomain, CheckerboardOfParameterizedTorusStaysSquare) {
   test::CheckerMeasure m = test::measure_checkerboard(im);
   ASSERT_GT(m.h_runs, 100u);
   ASSERT_GT(m.v_runs, 100u);
-  double px_per_unit = (m.right - m.left) / lua.width;
-  EXPECT_NEAR((m.bottom - m.top) / px_per_unit, lua.height, 0.02 * lua.height);
-  double expected = lua.checker * px_per_unit;
+  double px_per_unit = (m.right - m.left) / width;
+  EXPECT_NEAR((m.bottom - m.top) / px_per_unit, height, 0.02 * height);
+  double expected = checker * px_per_unit;
   EXPECT_NEAR(m.h / m.v, 1.0, 0.06) << "squares are " << m.h << " x " << m.v << " pixels";
   EXPECT_NEAR(m.h, expected, 0.08 * expected);
   EXPECT_NEAR(m.v, expected, 0.08 * expected);

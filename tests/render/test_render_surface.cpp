@@ -3,14 +3,12 @@
 // and compared with an expected image.
 #include <gtest/gtest.h>
 
-#include <lua.hpp>
-
 #include "core/common/error.h"
 #include "core/common/stage.h"
 #include "core/pointcloud/shapes.h"
 #include "core/render/render.h"
+#include "lua_test_util.h"
 #include "render_test_util.h"
-#include "scripting/module.h"
 
 namespace ps::render {
 namespace {
@@ -18,16 +16,7 @@ namespace {
 using test::count_pixels;
 using test::near;
 
-// Runs a Lua chunk in a fresh pointshell state; returns the error message ("" on success).
-std::string run_lua(const std::string& code) {
-  lua_State* L = luaL_newstate();
-  luaL_openlibs(L);
-  lua::open_pointshell(L, {});
-  std::string err;
-  if (luaL_dostring(L, code.c_str()) != LUA_OK) err = lua_tostring(L, -1);
-  lua_close(L);
-  return err;
-}
+std::string run_lua(const std::string& code) { return test::run_lua(code).error; }
 
 TEST(RenderSurface, ScriptRendersSphereColouredByHeight) {
   test::no_display();
