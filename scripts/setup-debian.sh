@@ -7,6 +7,7 @@ packages=(
   cmake g++ make pkg-config                  # toolchain
   libgtest-dev libgmock-dev libbenchmark-dev # tests, micro-benchmarks
   libeigen3-dev libsuitesparse-dev           # linear algebra, CHOLMOD / UMFPACK
+  libopenblas0-serial                        # optimized single-threaded BLAS for CHOLMOD/UMFPACK (2x faster factors)
   libcgal-dev libnanoflann-dev               # point-set processing, kNN
   liblua5.4-dev                              # scripting
   libvtk9-dev libosmesa6-dev                 # VTK files, off-screen images
