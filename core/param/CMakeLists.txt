@@ -19,5 +19,6 @@ add_library(ps_param STATIC
   trace.cpp
   periods.cpp
   zeros.cpp
+  patches.cpp
 )
 target_link_libraries(ps_param PUBLIC ps_pointcloud ps_io pointshell_suitesparse PRIVATE pointshell_warnings)

@@ -183,6 +183,23 @@ bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
   return false;
 }
 
+int label_conflicts(const pointcloud::Cloud& cloud, const Loop& loop, const Cut& cut, int k) {
+  const auto& nb = cloud.neighbours(k);
+  pointcloud::KdTree curve(loop.points);
+  const double far = 2 * cloud.spacing();
+  int conflicts = 0;
+  for (std::size_t a = 0; a < cloud.size(); ++a) {
+    if (cut.side[a] != -1) continue;
+    for (int j = 0; j < k; ++j) {
+      const int b = nb.of(a)[j];
+      if (cut.side[std::size_t(b)] != 1) continue;
+      const Vec3 mid = 0.5 * (cloud.position(a) + cloud.position(std::size_t(b)));
+      if ((loop.points[std::size_t(curve.nearest(mid))] - mid).norm() > far) ++conflicts;
+    }
+  }
+  return conflicts;
+}
+
 int intersection_number(const Loop& loop, const Cut& cut) {
   int count = 0;
   const auto& s = loop.nearest;
@@ -239,20 +256,31 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
   const Vec3 minimum = cloud.position(std::size_t(m.minimum_point));
   for (int q : cloud.tree().radius(minimum, 1.5 * h)) at_minimum[std::size_t(q)] = 1;
 
-  for (const auto& s : m.saddles) {
+  std::vector<char> at_maximum(cloud.size(), 0);
+  const Vec3 maximum = cloud.position(std::size_t(m.maximum_point));
+  for (int q : cloud.tree().radius(maximum, 1.5 * h)) at_maximum[std::size_t(q)] = 1;
+  std::vector<double> minus_f(m.f.size());
+  for (std::size_t i = 0; i < m.f.size(); ++i) minus_f[i] = -m.f[i];
+
+  // The loop through saddle s along its separatrices: dir = -1 the descending ones (to the minimum),
+  // +1 the ascending ones (to the maximum; the same argument with -f makes them a basis too).
+  auto make_loop = [&](const IndexedPoint& s, int dir) {
+    const std::vector<char>& at_end = dir < 0 ? at_minimum : at_maximum;
+    const Vec3 end = dir < 0 ? minimum : maximum;
+    const char* way = dir < 0 ? "descending" : "ascending";
     const Vec3 sx = cloud.position(std::size_t(s.point));
-    std::vector<int> starts = descending_starts(cloud, m.f, s);
+    std::vector<int> starts = descending_starts(cloud, dir < 0 ? m.f : minus_f, s);
     if (starts.size() != 2)
-      throw Error("homology: the saddle at " + where(sx) + " has " + std::to_string(starts.size()) +
-                  " descending sectors instead of 2; the Morse function is too noisy there (try more neighbours)");
-    Curve c1 = tracer.trace(cloud.position(std::size_t(starts[0])), -1, &at_minimum);
+      throw Error("homology: the saddle at " + where(sx) + " has " + std::to_string(starts.size()) + " " + way +
+                  " sectors instead of 2; the Morse function is too noisy there (try more neighbours)");
+    Curve c1 = tracer.trace(cloud.position(std::size_t(starts[0])), dir, &at_end);
     // The second separatrix also stops where it comes within two band widths of the first one (away from
     // the saddle): two strands of a loop closer than that would give the cut's band conflicting labels
     // between them (a non-separating loop has no inside: facing strands can have opposite sides). The
     // loop is closed there instead; its class changes by the loop formed by the two tails, and whether
     // the loops still form a basis is checked below from the periods.
     const double meet = 2 * band;
-    std::vector<char> target = at_minimum;
+    std::vector<char> target = at_end;
     Points tail;
     double run = 0;
     for (std::size_t i = 1; i < c1.points.size(); ++i) {
@@ -260,20 +288,20 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
       if (run > 2 * s.ring_outer + meet) tail.push_back(c1.points[i]);
     }
     flag_near(cloud, tail, meet, target);
-    Curve c2 = tracer.trace(cloud.position(std::size_t(starts[1])), -1, &target);
+    Curve c2 = tracer.trace(cloud.position(std::size_t(starts[1])), dir, &target);
     for (const Curve* c : {&c1, &c2})
       if (c->end != TraceEnd::target &&
-          !(c->end == TraceEnd::vanished && (cloud.position(std::size_t(c->end_point)) - minimum).norm() < 3 * h))
-        throw Error("homology: a descending curve from the saddle at " + where(sx) + " stopped (" +
+          !(c->end == TraceEnd::vanished && (cloud.position(std::size_t(c->end_point)) - end).norm() < 3 * h))
+        throw Error("homology: a " + std::string(way) + " curve from the saddle at " + where(sx) + " stopped (" +
                     to_string(c->end) + ") at " + where(cloud.position(std::size_t(c->end_point))) +
-                    " before reaching the minimum at " + where(minimum) + "; the gradient field is too noisy "
-                    "(try more neighbours, or resample)");
+                    " before reaching the " + (dir < 0 ? "minimum" : "maximum") + " at " + where(end) +
+                    "; the gradient field is too noisy (try more neighbours, or resample)");
 
-    // Close the loop: minimum (or the meeting point) → c1 reversed → saddle → c2 → back.
+    // Close the loop: the end point (or the meeting point) → c1 reversed → saddle → c2 → back.
     Loop loop;
     loop.saddle = s.point;
     std::size_t c1_end = c1.points.size() - 1;
-    bool met = c2.end == TraceEnd::target && !at_minimum[std::size_t(c2.end_point)];
+    bool met = c2.end == TraceEnd::target && !at_end[std::size_t(c2.end_point)];
     if (met) {
       // The point of c1 nearest to where c2 stopped.
       double best = std::numeric_limits<double>::infinity();
@@ -284,7 +312,7 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     }
     const double step = tracer.step_length();
     Points& P = loop.points;
-    if (!met) P.push_back(minimum);
+    if (!met) P.push_back(end);
     for (std::size_t i = c1_end + 1; i-- > 0;) {
       if (!P.empty()) bridge(tracer.projector(), P.back(), c1.points[i], step, P);
       P.push_back(c1.points[i]);
@@ -298,14 +326,43 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     bridge(tracer.projector(), P.back(), P.front(), step, P);
     for (std::size_t i = 0; i < P.size(); ++i) loop.length += (P[(i + 1) % P.size()] - P[i]).norm();
     loop.nearest = nearest_sequence(cloud, P);
-    hb.loops.push_back(std::move(loop));
+    return loop;
+  };
+
+  // A loop whose strands run side by side closer than two band widths gives its cut conflicting labels
+  // between them (one label per point cannot tell two strands apart): neighbour pairs labelled -1/+1 far
+  // from the loop, i.e. a jump where there is none. Measured on the 8,000-point double torus: 39 such
+  // pairs on one descending loop passing a lower saddle on both sides; its dual form was wrong (periods
+  // -0.12 instead of -1), or right with a distortion of 3 in the map. Then the ascending loops (to the
+  // maximum) are tried, and the set with fewer conflicts kept (a set, not a mix: descending and
+  // ascending loops of different saddles need not form a basis — measured, they did not).
+  auto make_set = [&](int dir, std::vector<Loop>& loops, std::vector<Cut>& cuts) {
+    int conflicts = 0;
+    for (const auto& s : m.saddles) {
+      loops.push_back(make_loop(s, dir));
+      cuts.push_back(cut_along(cloud, loops.back(), band));
+      conflicts += label_conflicts(cloud, loops.back(), cuts.back(), options.morse.k);
+    }
+    return conflicts;
+  };
+  const int down = make_set(-1, hb.loops, hb.cuts);
+  if (down > 0) {
+    std::vector<Loop> loops;
+    std::vector<Cut> cuts;
+    try {
+      const int up = make_set(+1, loops, cuts);
+      log::detail("homology: label conflicts of the descending loops " + std::to_string(down) + ", ascending " +
+                  std::to_string(up));
+      if (up < down) hb.loops = std::move(loops), hb.cuts = std::move(cuts);
+    } catch (const Error& e) {
+      log::detail(std::string("homology: no ascending loops: ") + e.what());
+    }
   }
 
   // === Cuts and checks.
   const int g2 = int(hb.loops.size());
   for (int i = 0; i < g2; ++i) {
-    hb.cuts.push_back(cut_along(cloud, hb.loops[std::size_t(i)], band));
-    if (!is_non_separating(cloud, hb.cuts.back(), options.morse.k))
+    if (!is_non_separating(cloud, hb.cuts[std::size_t(i)], options.morse.k))
       throw Error("homology: the loop through the saddle at " +
                   where(cloud.position(std::size_t(hb.loops[std::size_t(i)].saddle))) +
                   " separates the surface (it bounds a region), so it is not a homology loop; the cut band (" +
@@ -317,6 +374,7 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
   for (const Cut& cut : hb.cuts) {
     Eigen::VectorXd f = solver.solve_periodic(cut);
     hb.forms.push_back(gradient.gradient(f, &cut));
+    hb.functions.push_back(std::move(f));
   }
   hb.loop_periods.resize(g2, g2);
   hb.intersection = Eigen::MatrixXi::Zero(g2, g2);

@@ -60,6 +60,7 @@ struct HomologyBasis {
   std::vector<Loop> loops;          // 2g loops
   std::vector<Cut> cuts;            // one per loop, same order
   std::vector<Points> forms;        // ω_j = ∇f_j of the periodic harmonic function across cut j
+  std::vector<Eigen::VectorXd> functions;  // f_j itself (jump 1 across cut j): circle-valued, f_j mod 1
   Eigen::MatrixXd loop_periods;     // ∮_{γ_i} ω_j (line integrals; ≈ I_ij)
   Eigen::MatrixXi intersection;     // γ_i · γ_j: 2g × 2g, antisymmetric, unimodular
   Eigen::MatrixXi symplectic;       // rows: integer combinations of the loops forming a1, b1, a2, b2, ...
@@ -82,6 +83,10 @@ double cut_band(const pointcloud::Cloud& cloud, int k);
 
 // Whether removing the edges of the k-neighbour graph that cross the cut leaves its two sides connected.
 bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k);
+
+// Neighbour pairs (k nearest) labelled -1 → +1 whose midpoint is farther than two spacings from the loop:
+// false crossings where two strands of the loop run side by side within two band widths. 0 for a good cut.
+int label_conflicts(const pointcloud::Cloud& cloud, const Loop& loop, const Cut& cut, int k);
 
 // Algebraic number of crossings of `loop` through `cut` (from the minus to the plus side counts +1). For the
 // cut of loop γ this is -(loop · γ).

@@ -13,6 +13,7 @@
 #include "core/param/homology.h"
 #include "core/param/morse.h"
 #include "core/param/operators.h"
+#include "core/param/patches.h"
 #include "core/param/rectangle_map.h"
 #include "core/param/torus_map.h"
 
@@ -64,6 +65,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
   const auto& loops = cloud.boundaries().loops;
   p.boundaries = int(loops.size());
   std::vector<Cut> cuts = o.cuts;
+  HomologyBasis hb;  // kept for genus >= 2 (its forms and functions define the patches)
   if (!cuts.empty()) {
     require(cuts.size() % 2 == 0, "parameterize: cuts come in pairs (a_k, b_k); got " + std::to_string(cuts.size()));
     for (const Cut& c : cuts)
@@ -74,9 +76,9 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     // Closed surface: genus and homology loops from the fair Morse function (param-topology).
     HomologyOptions h;
     h.operator_k = std::max(o.k, o.gradient_k);
-    HomologyBasis hb = homology_basis(cloud, lap, grad, h);
+    hb = homology_basis(cloud, lap, grad, h);
     p.genus = hb.genus;
-    cuts = std::move(hb.cuts);
+    cuts = hb.cuts;
   } else if (o.genus == 0) {
     p.genus = 0;  // given by the user (see ParamOptions::genus)
   } else {
@@ -96,7 +98,19 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
 
   // === 3-4. Forms, combination, integration, domain
   Chart chart;
-  if (p.genus == 0 && p.boundaries == 1) {
+  bool patched = false;  // genus >= 2: the patch decomposition writes p itself
+  if (p.genus >= 2 && p.boundaries == 0 && !hb.functions.empty()) {
+    require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
+    PatchOptions po;
+    for (double c : o.combine) {
+      require(c == std::round(c), "parameterize: on a genus >= 2 surface combine gives the integer coefficients of "
+                                  "ω2 = *ω1 in the basis (integer periods close the integral curves of ω1); got " +
+                                      std::to_string(c));
+      po.form.push_back(int(c));
+    }
+    decompose_into_patches(cloud, lap, grad, hb, po, o.solver, p);
+    patched = true;
+  } else if (p.genus == 0 && p.boundaries == 1) {
     require(o.combine.empty(), "parameterize: combine does not apply to a disk (one boundary: no holomorphic basis)");
     chart = disk_to_rectangle(cloud, lap, grad, loops[0], o.corners, o.solver);
     p.combination = {};
@@ -133,7 +147,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
   stages.mark("forms and integration");
 
   // === 5. Measure, normalize, wrap
-  finish_chart(cloud, grad, std::move(chart), p);
+  if (!patched) finish_chart(cloud, grad, std::move(chart), p);
   stages.mark("conformal factor and distortion");
   p.seconds = log::now() - stages.start;
   timer.set_extra(std::to_string(n) + " points, genus " + std::to_string(p.genus) + ", " +

@@ -8,8 +8,9 @@
 //   4. their combination, the zeros, the integration to (θ1, θ2), the rectangle / fundamental domain;
 //   5. conformal factor λ and distortion σ1/σ2 from per-point least-squares Jacobians.
 // Supported here: disk (g = 0, b = 1) → rectangle; annulus / open cylinder (g = 0, b = 2) → rectangle with
-// θ2 periodic (one seam); torus (g = 1, b = 0) → fundamental parallelogram (two seams). Other topologies
-// are an explicit error naming what was found.
+// θ2 periodic (one seam); torus (g = 1, b = 0) → fundamental parallelogram (two seams); closed genus g >= 2
+// → cylinders sliced into rectangles with a seam table (core/param/patches.h). Other topologies are an
+// explicit error naming what was found.
 #include <string>
 #include <vector>
 

@@ -10,3 +10,9 @@ pointshell_gtest(test_param_topology
 add_executable(param_vs_cgal ${PROJECT_SOURCE_DIR}/bench/param_vs_cgal.cpp)
 target_link_libraries(param_vs_cgal PRIVATE ps_param CGAL::CGAL pointshell_warnings)
 target_compile_definitions(param_vs_cgal PRIVATE CGAL_EIGEN3_ENABLED POINTSHELL_TEST_DATA="${POINTSHELL_TEST_DATA}")
+# The genus-2 patches through the shell discretization (only when the shell stage is built).
+if(TARGET ps_shell)
+  pointshell_gtest(test_param_patches_shell
+    SOURCES test_patches_shell.cpp
+    LIBS ps_param ps_shell)
+endif()

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <limits>
 #include <random>
 
 #include "core/common/error.h"
@@ -11,6 +13,7 @@
 #include "core/param/laplacian.h"
 #include "core/param/morse.h"
 #include "core/param/operators.h"
+#include "core/param/parameterize.h"
 #include "core/param/periods.h"
 #include "core/param/trace.h"
 #include "core/param/zeros.h"
@@ -287,4 +290,95 @@ TEST(Homology, DoubleTorusPeriodMatrixAndZeros) {
   EXPECT_LT(pm.asymmetry, 0.02);
   EXPECT_GT(pm.min_imaginary_eigenvalue, 0.05);
   for (const auto& w : hb.forms) EXPECT_EQ(param::find_zeros(c, w, 2).count, 2);
+}
+
+// === Genus 2 through ps::param::parameterize: the patch decomposition (paper §3.2 steps 1-4).
+namespace {
+
+// For every neighbour pair in different patches (or across a patch's own periodic sides): the seam whose
+// interval holds the lower point must carry its θ, advanced by the local increment ∫ω, onto the other
+// point's θ. Returns the worst mismatch (model units) and counts the pairs no seam explains.
+double seam_mismatch(const pointcloud::Cloud& c, const param::Parameterization& p, int* unexplained, int* checked) {
+  const auto& nb = c.neighbours(8);
+  double worst = 0;
+  *unexplained = *checked = 0;
+  for (std::size_t a = 0; a < c.size(); ++a)
+    for (int k = 0; k < 8; ++k) {
+      const int b = nb.of(a)[k];
+      const Vec3 dx = c.position(std::size_t(b)) - c.position(a);
+      const Vec2 inc(0.5 * (p.omega1[a] + p.omega1[std::size_t(b)]).dot(dx),
+                     0.5 * (p.omega2[a] + p.omega2[std::size_t(b)]).dot(dx));
+      const Vec2 direct = p.theta[std::size_t(b)] - p.theta[a] - inc;
+      if (p.patch[a] == p.patch[std::size_t(b)] && direct.norm() < 3 * c.spacing()) continue;
+      ++*checked;
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& s : p.seams)
+        for (int dir = 0; dir < 2; ++dir) {
+          // Forward: a in patch_a near side_a; inverse: a in patch_b.
+          const int from = dir ? s.patch_b : s.patch_a, to = dir ? s.patch_a : s.patch_b;
+          if (from != p.patch[a] || to != p.patch[std::size_t(b)]) continue;
+          const Vec2 y = p.theta[a] + inc;
+          const Vec2 mapped = dir ? Vec2(s.rotation.transpose() * (y - s.translation)) : Vec2(s.rotation * y + s.translation);
+          best = std::min(best, (mapped - p.theta[std::size_t(b)]).norm());
+        }
+      if (best > 3 * c.spacing())
+        ++*unexplained;
+      else
+        worst = std::max(worst, best);
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Patches, DoubleTorusCylindersAndSeams) {
+  // 10,000 points: mean σ1/σ2 1.0046, 3 cylinders, 13 seams (measured; 6,000–12,000 and seeds 1–2 alike,
+  // except 8,000 / seed 2, where a homology cut has label conflicts and parameterize names them).
+  auto c = shapes::double_torus(1.0, 0.3, sampling(10000));
+  auto p = param::parameterize(c);
+  ASSERT_EQ(p.genus, 2);
+  EXPECT_EQ(p.forms, 4);
+  EXPECT_EQ(p.zeros.size(), 2u);
+  EXPECT_EQ(p.basis.size(), 4u);
+  ASSERT_GE(p.patches.size(), 2u);
+  std::vector<int> seen(c.size(), 0);
+  for (std::size_t k = 0; k < p.patches.size(); ++k) {
+    const auto& patch = p.patches[k];
+    EXPECT_EQ(patch.kind, "cylinder");
+    for (int i : patch.points) {
+      ++seen[std::size_t(i)];
+      EXPECT_EQ(p.patch[std::size_t(i)], int(k));
+      EXPECT_TRUE(patch.domain.exteriorDistance(p.theta[std::size_t(i)]) < 1e-9);
+    }
+  }
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(seen[i], 1) << "point " << i;
+    EXPECT_GT(p.lambda[i], 0);
+  }
+  int unexplained = 0, checked = 0;
+  double worst = seam_mismatch(c, p, &unexplained, &checked);
+  // Every patch side is glued: the θ1 sides to each other, the top to the bottoms of the pieces above
+  // (the intervals along one side tile it).
+  for (std::size_t k = 0; k < p.patches.size(); ++k) {
+    const auto& d = p.patches[k].domain;
+    double top = 0, bottom = 0, periodic = 0;
+    for (const auto& s : p.seams) {
+      if (s.patch_a == int(k) && s.side_a == 3) top += s.to - s.from;
+      if (s.patch_a == int(k) && s.side_a == 0) periodic += s.to - s.from;
+      if (s.patch_b == int(k) && s.side_b == 2) bottom += s.to - s.from;  // its length is preserved
+    }
+    EXPECT_NEAR(top, d.sizes().x(), 1e-9);
+    EXPECT_NEAR(bottom, d.sizes().x(), 0.02 * d.sizes().x());
+    EXPECT_NEAR(periodic, d.sizes().y(), 1e-9);
+  }
+  // The two zeros are on the patch sides (critical levels), never inside a cylinder.
+  for (int z : p.zeros) {
+    const auto& d = p.patches[std::size_t(p.patch[std::size_t(z)])].domain;
+    const double y = p.theta[std::size_t(z)].y();
+    EXPECT_LT(std::min(y - d.min().y(), d.max().y() - y), 3 * c.spacing());
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_LE(unexplained, checked / 100);
+  EXPECT_LT(worst, c.spacing());
+  EXPECT_LT(p.distortion_mean, 1.05);
 }
