@@ -128,30 +128,67 @@ void Assembler::assemble_into(const Eigen::VectorXd& u, int order, AssemblyResul
   }
   const int* outer = pattern_.outerIndexPtr();
   double* values = order >= 2 ? out.stiffness.valuePtr() : nullptr;
+  // Work storage sized once per call (no allocation per quadrature point).
+  std::size_t mmax = 0;
+  for (const auto& qp : model_.quadrature) mmax = std::max(mmax, qp.shape.nodes.size());
+  Eigen::Matrix<double, 5, Eigen::Dynamic> P(5, Eigen::Index(mmax));
+  Eigen::MatrixXd Krs[6];
+  for (auto& k : Krs) k.resize(Eigen::Index(mmax), Eigen::Index(mmax));
+  // (r, s) component pairs with r ≤ s; the block (s, r) is the transpose (the Hessian is symmetric).
+  static constexpr int pair_r[6] = {0, 0, 0, 1, 1, 2}, pair_s[6] = {0, 1, 2, 1, 2, 2};
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
     const QuadraturePoint& qp = model_.quadrature[q];
     const auto& nodes = qp.shape.nodes;
-    const PointContribution c = point_contribution(material_, reference_[q], tables_[q],
-                                                   local_positions(model_, nodes, u), qp.weight, kinematics_, order);
-    out.membrane += c.membrane;
-    out.bending += c.bending;
-    if (!std::isfinite(c.membrane + c.bending))
+    const ShapeDerivs& d = tables_[q];
+    const Eigen::Index m = Eigen::Index(nodes.size());
+    // y = Σ_k (φ_k,1 … φ_k,22) x_k with x_k = X̄_k + u_k, straight from the stored table.
+    Local y = Local::Zero();
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const int I = nodes[std::size_t(k)];
+      const Vec3 x = model_.reference[std::size_t(I)] + u.segment<3>(3 * I);
+      for (int b = 0; b < 5; ++b) y.segment<3>(3 * b) += d(b + 1, k) * x;
+    }
+    const LocalEnergy e = local_energy(material_, reference_[q], y, kinematics_, order);
+    const double w = qp.weight * reference_[q].frame.jacobian;
+    out.membrane += w * e.membrane;
+    out.bending += w * e.bending;
+    if (!std::isfinite(e.membrane + e.bending))
       throw Error("shell: the strain energy is not finite at quadrature point " + std::to_string(q) +
                   " (the deformation has diverged)");
     if (order < 1) continue;
-    const std::size_t m = nodes.size();
-    for (std::size_t a = 0; a < m; ++a) out.gradient.segment<3>(3 * nodes[a]) += c.gradient.segment<3>(3 * Eigen::Index(a));
+    // Chain rule (kirchhoff_love.h): ∂E/∂x_k = Σ_b φ_k,b ∂E/∂y_b.
+    for (Eigen::Index k = 0; k < m; ++k) {
+      Vec3 g = Vec3::Zero();
+      for (int b = 0; b < 5; ++b) g += d(b + 1, k) * e.gradient.segment<3>(3 * b);
+      out.gradient.segment<3>(3 * nodes[std::size_t(k)]) += w * g;
+    }
     if (order < 2) continue;
+    // K(3a+r, 3b+s) = Σ_{β,γ} φ_a,β φ_b,γ h(3β+r, 3γ+s): for each component pair (r, s) the n×n block
+    // K^{rs} = Dᵀ H^{rs} D with D the 5×n derivative rows and H^{rs} the 5×5 slice of h — two small dense
+    // products (Eigen's GEMM kernels) instead of a 3n×3n loop; six pairs by symmetry.
+    const auto D = d.bottomRows<5>();
+    for (int p = 0; p < 6; ++p) {
+      Eigen::Matrix<double, 5, 5> H;
+      for (int b = 0; b < 5; ++b)
+        for (int c = 0; c < 5; ++c) H(b, c) = w * e.hessian(3 * b + pair_r[p], 3 * c + pair_s[p]);
+      P.leftCols(m).noalias() = H * D;
+      Krs[p].topLeftCorner(m, m).noalias() = D.transpose() * P.leftCols(m);
+    }
     const int* sc = scatter_[q].data();
-    for (std::size_t b = 0; b < m; ++b)
-      for (int cc = 0; cc < 3; ++cc) {
-        double* col = values + outer[3 * nodes[b] + cc];
-        const double* src = c.hessian.data() + (3 * b + cc) * c.hessian.rows();
-        for (std::size_t a = 0; a < m; ++a) {
+    // Column (b, s) of the point's block: rows (a, r) = K^{rs}(a, b), K^{rs} = (K^{sr})ᵀ for r > s.
+    for (Eigen::Index b = 0; b < m; ++b)
+      for (int s = 0; s < 3; ++s) {
+        double* col = values + outer[3 * nodes[std::size_t(b)] + s];
+        const int p0 = s == 0 ? 0 : s == 1 ? 1 : 2;  // (0, s)
+        const int p1 = s == 0 ? 1 : s == 1 ? 3 : 4;  // (1, s) or (s, 1)
+        const int p2 = s == 0 ? 2 : s == 1 ? 4 : 5;  // (2, s) or (s, 2)
+        const double* k0 = Krs[p0].data() + b * Krs[p0].rows();  // (0, s): K^{0s}(·, b)
+        for (Eigen::Index a = 0; a < m; ++a) {
           double* dst = col + sc[b * m + a];
-          dst[0] += src[3 * a];
-          dst[1] += src[3 * a + 1];
-          dst[2] += src[3 * a + 2];
+          dst[0] += k0[a];
+          // r = 1: pair (1, s) if s ≥ 1 (K^{1s}(a, b)), else (0, 1) transposed (K^{01}(b, a)).
+          dst[1] += s >= 1 ? Krs[p1](a, b) : Krs[p1](b, a);
+          dst[2] += s == 2 ? Krs[p2](a, b) : Krs[p2](b, a);
         }
       }
   }

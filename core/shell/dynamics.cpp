@@ -23,15 +23,41 @@ Dynamics::Dynamics(const Assembler& as, const Eigen::SparseMatrix<double>& G, Co
   C_ = o.damping_mass * M_ + o.damping_stiffness * K0_;
   solver_.set_method(method, penalty);
   solver_.set_constraints(G);
+  solver_.set_kkt_solver(o.kkt);
   mass_solver_.set_method(method, penalty);
+  mass_solver_.set_kkt_solver(o.kkt);
   mass_solver_.set_constraints(G);
 }
 
 Eigen::SparseMatrix<double> Dynamics::effective(double c0, double c1, const Eigen::SparseMatrix<double>& K) const {
   Eigen::SparseMatrix<double> A = K;
-  A += c0 * M_;
-  if (c1 != 0 && C_.nonZeros() > 0) A += c1 * C_;
+  add_inertia(A, c0, c1);
   return A;
+}
+
+namespace {
+
+bool same_pattern(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
+         std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+}  // namespace
+
+void Dynamics::add_inertia(Eigen::SparseMatrix<double>& A, double c0, double c1) const {
+  // The consistent mass and the damping share the stiffness pattern (assembly.h): add value by value, no
+  // allocation, and the pattern the factorization analysed stays the same across Newton iterations.
+  const bool damped = c1 != 0 && (o_.damping_mass != 0 || o_.damping_stiffness != 0);
+  if (same_pattern(A, M_) && (!damped || same_pattern(A, C_))) {
+    double* a = A.valuePtr();
+    const double* m = M_.valuePtr();
+    const double* c = damped ? C_.valuePtr() : nullptr;
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) a[k] += c0 * m[k] + (c ? c1 * c[k] : 0.0);
+    return;
+  }
+  A += c0 * M_;
+  if (damped) A += c1 * C_;
 }
 
 void Dynamics::initial_acceleration(DynamicState& s, Loads& loads) {
@@ -51,7 +77,8 @@ StepReport Dynamics::step(DynamicState& s, Loads& loads, double dt, Integrator i
     const std::string msg = e.what();
     if (msg.rfind("step ", 0) == 0) throw;  // already names the step
     throw Error("step " + std::to_string(s.step + 1) + " at t = " + std::to_string(s.time + dt) + ": " + msg +
-                "; the state at t = " + std::to_string(s.time) + " is kept");
+                "; the state of step " + std::to_string(s.step) + " at t = " + std::to_string(s.time) +
+                " is kept (a later run resumes from it)");
   }
 }
 
@@ -64,32 +91,34 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
   if (integ == Integrator::newmark && !s.has_acceleration) initial_acceleration(s, loads);
   if (s.a.size() != n) s.a = Eigen::VectorXd::Zero(n);
 
+  // Both integrators make a⁺ and v⁺ affine in u⁺:  a⁺ = c0 u⁺ − ã,  v⁺ = c1 u⁺ − ṽ, with ã, ṽ from the
+  // previous state. Newmark (β, γ): a⁺ = (u⁺ − u − Δt v)/(βΔt²) − (1/2β − 1) a,  v⁺ = v + Δt((1−γ)a + γa⁺).
+  // Backward Euler: v⁺ = (u⁺ − u)/Δt, a⁺ = (v⁺ − v)/Δt.
   const double beta = 0.25, gamma = 0.5;
-  double c0, c1;  // ∂a/∂u and ∂v/∂u
+  double c0, c1;
   if (integ == Integrator::newmark) {
     c0 = 1 / (beta * dt * dt);
     c1 = gamma / (beta * dt);
+    at_ = c0 * (s.u + dt * s.v) + (1 / (2 * beta) - 1) * s.a;
+    vt_ = -s.v - dt * (1 - gamma) * s.a + dt * gamma * at_;
   } else {
     c0 = 1 / (dt * dt);
     c1 = 1 / dt;
+    at_ = c0 * s.u + s.v / dt;
+    vt_ = s.u / dt;
   }
-  const Eigen::VectorXd un = s.u, vn = s.v, an = s.a;
-  auto kin = [&](const Eigen::VectorXd& u, Eigen::VectorXd& a, Eigen::VectorXd& v) {
-    if (integ == Integrator::newmark) {
-      a = (u - un - dt * vn) * c0 - (1 / (2 * beta) - 1) * an;
-      v = vn + dt * ((1 - gamma) * an + gamma * a);
-    } else {
-      v = (u - un) / dt;
-      a = (v - vn) / dt;
-    }
-  };
   const double t1 = s.time + dt;
   const bool linear = as_.kinematics() == Kinematics::linear;
-  Eigen::VectorXd u = un, a, v;
+  if (!linear && (cached_dt_ != dt || cached_integrator_ != integ)) {
+    tangent_valid_ = false;  // c0, c1 changed: a kept tangent is the wrong matrix
+    cached_dt_ = dt;
+    cached_integrator_ = integ;
+  }
   auto fail = [&](const std::string& why, double residual) {
     return Error("step " + std::to_string(s.step + 1) + " at t = " + std::to_string(t1) + ": " + why +
-                 " (residual " + std::to_string(residual) + "); the state at t = " + std::to_string(s.time) +
-                 " is kept: try a smaller dt or more damping");
+                 " (residual " + std::to_string(residual) + "); the state of step " + std::to_string(s.step) +
+                 " at t = " + std::to_string(s.time) + " is kept (a later run resumes from it): try a smaller dt" +
+                 " or more damping");
   };
 
   if (linear) {
@@ -103,57 +132,93 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
       cached_dt_ = dt;
       cached_integrator_ = integ;
     }
-    const LoadEvaluation f = loads.evaluate(as_, u, t1, false);
-    kin(u, a, v);
-    const Eigen::VectorXd r = f.force - M_ * a - C_ * v - K0_ * u;
+    // M a⁺ + C v⁺ + K₀ u⁺ = f(t⁺)  ⇔  (c0 M + c1 C + K₀) u⁺ = f + M ã + C ṽ, and C = α_M M + β_K K₀:
+    // one product with M (and one with K₀ under stiffness damping) per frame; loads on the reference
+    // configuration; no assembly, no factorization.
+    const LoadEvaluation f = loads.evaluate(as_, s.u, t1, false);
+    rhs_ = f.force;
+    if (o_.damping_mass != 0) at_ += o_.damping_mass * vt_;
+    rhs_.noalias() += M_ * at_;
+    if (o_.damping_stiffness != 0) rhs_.noalias() += o_.damping_stiffness * (K0_ * vt_);
+    if (o_.damping_mass != 0) at_ -= o_.damping_mass * vt_;
     const double ts = log::now();
-    u += solver_.solve(r);
+    Eigen::VectorXd u = solver_.solve(rhs_);
     rep.solve_seconds = log::now() - ts;
     rep.iterations = 1;
     if (!u.allFinite()) throw fail("the displacement is not finite", NAN);
+    s.u = std::move(u);
   } else {
-    AssemblyResult ar;
+    AssemblyResult& ar = assembly_;
     bool converged = false;
-    double rel = 0;
+    double rel = 0, correction = 0;
+    // Start from the constant-velocity predictor u + Δt v (cuts a Newton iteration on smooth motion).
+    Eigen::VectorXd u = s.u + dt * s.v;
+    const Eigen::VectorXd un = s.u;
     // Reactions Gᵀλ are whatever the constraints need: the residual is measured with them removed.
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(solver_.G().rows());
-    for (int it = 0; it < o_.max_iterations; ++it) {
+    double previous = 0;  // residual of the previous iteration (contraction rate of a kept tangent)
+    for (int it = 0;; ++it) {
       const LoadEvaluation f = loads.evaluate(as_, u, t1, true);
-      as_.assemble_into(u, 2, ar);
+      // The residual first (forces only, order 1); the stiffness only when a new tangent is factored.
+      as_.assemble_into(u, 1, ar);
       rep.assembly_seconds += ar.seconds;
-      kin(u, a, v);
-      const Eigen::VectorXd inertia = M_ * a;
-      Eigen::VectorXd r = f.force - inertia - C_ * v - ar.gradient;
+      Eigen::VectorXd inertia = M_ * (c0 * u - at_);
+      Eigen::VectorXd r = f.force - inertia - ar.gradient;
+      if (o_.damping_mass != 0 || o_.damping_stiffness != 0) r -= C_ * (c1 * u - vt_);
       Eigen::VectorXd req = r;
       if (lambda.size() > 0) req -= solver_.G().transpose() * lambda;
+      // Scale-aware test (SI models: E·t ~ 1e8 N/m against forces of a few N): the residual relative to the
+      // largest of the applied, inertial and internal forces; or, once the residual is small (√tol), a Newton
+      // correction below 100·tol of the step's displacement increment: the residual has reached the roundoff of
+      // f_int (ε · E·t · |x| per point, 1e-6 of 2 N in the default scenario) and cannot fall further.
       const double scale = std::max({f.force.norm(), inertia.norm(), ar.gradient.norm(), 1e-300});
       rel = req.norm() / scale;
       if (!std::isfinite(rel)) throw fail("the residual is not finite (the model has diverged)", rel);
-      if (it > 0 && rel <= o_.tolerance) {
+      const double increment = (u - un).norm();
+      log::detail("shell: step " + std::to_string(s.step + 1) + " Newton " + std::to_string(it) + " residual " +
+                  std::to_string(rel) + " correction " + std::to_string(correction / std::max(increment, 1e-300)));
+      if (it > 0 && (rel <= o_.tolerance ||
+                     (rel <= std::sqrt(o_.tolerance) && correction <= 100 * o_.tolerance * increment))) {
         converged = true;
         break;
       }
-      Eigen::SparseMatrix<double> T = effective(c0, c1, ar.stiffness);
-      if (f.has_tangent) T -= f.tangent;
-      const double tf = log::now();
-      solver_.factorize(T, f.symmetric, "step");
-      rep.factor_seconds += log::now() - tf;
-      ++factorizations_;
+      if (it >= o_.max_iterations) break;
+      // A kept tangent (reuse_tangent) serves while it contracts the residual fast (≤ ¼ per iteration from
+      // the second correction on: the first one of a bending step leaves the membrane strain ½w,α w,β of the
+      // linear deflection, ~0.8 of the load even with the exact tangent) and for at most 6 iterations;
+      // otherwise, or with reuse off, the exact tangent is assembled and factored (full Newton).
+      const bool fresh = !o_.reuse_tangent || !tangent_valid_ || (it >= 2 && rel > 0.25 * previous) || it >= 6 ||
+                         f.has_tangent;
+      previous = rel;
+      if (fresh) {
+        as_.assemble_into(u, 2, ar);
+        rep.assembly_seconds += ar.seconds;
+        // T = c0 M + c1 C + K_T − ∂f_ext/∂u, formed in the stiffness storage (same pattern every iteration).
+        add_inertia(ar.stiffness, c0, c1);
+        if (f.has_tangent) ar.stiffness -= f.tangent;
+        const double tf = log::now();
+        solver_.factorize(ar.stiffness, f.symmetric, "step");
+        rep.factor_seconds += log::now() - tf;
+        ++factorizations_;
+        rep.refactored = true;
+        tangent_valid_ = !f.has_tangent;
+      }
       const double ts = log::now();
       const Eigen::VectorXd du = solver_.solve(r);
       rep.solve_seconds += log::now() - ts;
       if (lambda.size() > 0) lambda = solver_.multipliers();  // r = T du + Gᵀλ: λ is the total reaction
       u += du;
+      correction = du.norm();
       ++rep.iterations;
       if (!u.allFinite()) throw fail("the displacement is not finite", rel);
     }
     if (!converged) throw fail("Newton did not converge in " + std::to_string(o_.max_iterations) + " iterations", rel);
     rep.residual = rel;
+    s.u = std::move(u);
   }
-  kin(u, a, v);
-  s.u = u;
-  s.v = v;
-  s.a = a;
+  // a⁺, v⁺ from u⁺ (the affine maps above).
+  s.a = c0 * s.u - at_;
+  s.v = c1 * s.u - vt_;
   s.time = t1;
   ++s.step;
   loads.accept(as_, s.u);

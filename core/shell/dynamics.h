@@ -26,8 +26,13 @@ struct DynamicsOptions {
   double damping_mass = 0;       // α_M
   double damping_stiffness = 0;  // β_K
   bool lumped_mass = false;
-  double tolerance = 1e-8;       // Newton, relative residual (nonlinear)
+  double tolerance = 1e-8;       // Newton: residual / max(|f_ext|, |M a|, |f_int|), or correction / increment
   int max_iterations = 25;
+  KktSolver kkt = KktSolver::elimination;
+  // Nonlinear: keep the factored tangent across Newton iterations and frames while it contracts the
+  // residual by ≥ 4× per iteration (modified Newton; the residual is reassembled every iteration), and
+  // refactor the exact tangent when it does not. false: full Newton (a new tangent every iteration).
+  bool reuse_tangent = false;
 };
 
 struct DynamicState {
@@ -57,6 +62,8 @@ class Dynamics {
 
  private:
   Eigen::SparseMatrix<double> effective(double c0, double c1, const Eigen::SparseMatrix<double>& K) const;
+  // A += c0 M + c1 C in place (value by value when the patterns agree).
+  void add_inertia(Eigen::SparseMatrix<double>& A, double c0, double c1) const;
   void initial_acceleration(DynamicState& s, Loads& loads);
   StepReport step_impl(DynamicState& s, Loads& loads, double dt, Integrator integrator);
 
@@ -68,6 +75,10 @@ class Dynamics {
   double cached_dt_ = 0;
   Integrator cached_integrator_ = Integrator::newmark;
   int factorizations_ = 0;
+  bool tangent_valid_ = false;  // solver_ holds a factored tangent for the current dt (nonlinear)
+  // Per-step work vectors and the assembly storage, kept to avoid per-frame allocation.
+  Eigen::VectorXd at_, vt_, rhs_;
+  AssemblyResult assembly_;
 };
 
 }  // namespace ps::shell

@@ -212,6 +212,7 @@ ConstrainedSolver& Shell::static_solver() {
   if (!static_solver_) {
     static_solver_ = std::make_unique<ConstrainedSolver>();
     static_solver_->set_method(options_.constraints, options_.penalty);
+    static_solver_->set_kkt_solver(options_.kkt);
     static_solver_->set_constraints(reduced().G);
   }
   return *static_solver_;
@@ -223,6 +224,8 @@ Dynamics& Shell::dynamics() {
     o.damping_mass = options_.damping_mass;
     o.damping_stiffness = options_.damping_stiffness;
     o.lumped_mass = options_.lumped_mass;
+    o.kkt = options_.kkt;
+    o.reuse_tangent = options_.reuse_tangent;
     dynamics_ = std::make_unique<Dynamics>(assembler(), reduced().G, options_.constraints, options_.penalty, o);
   }
   return *dynamics_;

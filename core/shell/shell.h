@@ -33,6 +33,8 @@ struct ShellOptions {
   double damping_stiffness = 0;             // Rayleigh β_K
   ConstraintMethod constraints = ConstraintMethod::lagrange;
   double penalty = 1e6;                     // × max diag K, when constraints = penalty
+  KktSolver kkt = KktSolver::elimination;   // lagrange: null-space elimination + CHOLMOD, or the KKT by UMFPACK
+  bool reuse_tangent = false;               // nonlinear dynamics: modified Newton (dynamics.h)
   bool lumped_mass = false;
   // Conditions are collocated at selected points no closer than this many node cells (in θ): collocating
   // at every cloud point of an edge over-constrains the MLS trace space and locks the edge (docs/shell.md).

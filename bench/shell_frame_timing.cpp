@@ -1,0 +1,132 @@
+// Frame-time benchmark for issue 5 acceptance 7: a cantilevered aluminium plate (the default scenario's
+// model: 1 m × 0.5 m, E = 7e10, t = 2 mm, clamped along x = −0.5, 2 N at the free corners ramped over
+// 0.1 s, backward Euler dt = 0.005) at ~500 nodes, linear (matrix factored once) and geometrically
+// nonlinear (Newton with reassembly). Prints per-frame CPU time (getrusage: the process's user + system
+// time, so a loaded machine inflates it less than wall time) and the split between assembly,
+// factorization and solve.
+//
+//   build-*/tests/shell/shell_frame_timing [nodes=500] [linear frames=200] [nonlinear frames=20]
+//
+// Single-threaded: nothing in ps_shell spawns threads (Eigen without OpenMP, CHOLMOD without TBB/OpenMP
+// for these sizes); run it with `taskset -c 0` to pin it to one core.
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "core/common/log.h"
+#include "core/shell/shell.h"
+#include "tests/shell/analytic_param.h"
+
+using namespace ps;
+using namespace ps::shell;
+
+namespace {
+
+double cpu_seconds() {
+  rusage r{};
+  getrusage(RUSAGE_SELF, &r);
+  return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) + 1e-6 * double(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+struct Case {
+  const char* name;
+  Basis basis;
+  double eta;
+  KktSolver kkt;
+  bool reuse_tangent = false;
+};
+
+void run_case(const testing::AnalyticShape& plate, const Case& c, int nodes, bool nonlinear, int frames) {
+  std::vector<int> edge, corners;
+  for (std::size_t i = 0; i < plate.cloud->size(); ++i) {
+    const Vec3& x = plate.cloud->position(i);
+    if (x.x() < -0.5 + 1e-9) edge.push_back(int(i));
+    if ((x - Vec3(0.5, 0.25, 0)).norm() < 0.03 || (x - Vec3(0.5, -0.25, 0)).norm() < 0.03) corners.push_back(int(i));
+  }
+  ShellOptions o;
+  o.material.E = 7e10;
+  o.material.nu = 0.33;
+  o.material.thickness = 0.002;
+  o.material.density = 2700;
+  o.damping_mass = 2.0;
+  o.nonlinear = nonlinear;
+  o.kkt = c.kkt;
+  o.reuse_tangent = c.reuse_tangent;
+  o.discretization.target_nodes = nodes;
+  o.discretization.basis = c.basis;
+  o.discretization.eta = c.eta;
+  Shell s(*plate.cloud, plate.param, o);
+  s.clamp(edge);
+  s.force(corners, [](double t) { return Vec3(0, 0, -2.0 * std::min(t / 0.1, 1.0)); });
+  const ShellInfo info = s.info();
+  const double dt = 0.005;
+  // First frame: setup (assembler, mass, constraint reduction) and, for the linear model, the one factorization.
+  const double c0 = cpu_seconds();
+  const StepReport first = s.step(dt);
+  const double setup = cpu_seconds() - c0;
+  double assembly = 0, factor = 0, solve = 0;
+  int iterations = 0, refactors = 0;
+  const double c1 = cpu_seconds();
+  for (int k = 0; k < frames; ++k) {
+    const StepReport r = s.step(dt);
+    assembly += r.assembly_seconds;
+    factor += r.factor_seconds;
+    solve += r.solve_seconds;
+    iterations += r.iterations;
+    refactors += r.refactored ? 1 : 0;
+  }
+  const double per = (cpu_seconds() - c1) / frames;
+  int tip = plate.cloud->nearest(Vec3(0.5, 0.25, 0));
+  std::printf("%-9s %-27s nodes %4d  dofs %5d  constraints %3d  q-points %5d  nodes/q %4.1f\n",
+              nonlinear ? "nonlinear" : "linear", c.name, info.nodes, info.dofs, s.info().independent_constraints,
+              info.quadrature_points, info.mean_active_nodes);
+  std::printf("          first frame %.1f ms CPU (factor %.1f ms wall)  |  frame %.3f ms CPU:"
+              " assembly %.3f  factor %.3f  solve %.3f ms wall/frame, %.2f Newton its/frame, %d of %d frames refactored\n",
+              1e3 * setup, 1e3 * first.factor_seconds, 1e3 * per, 1e3 * assembly / frames, 1e3 * factor / frames,
+              1e3 * solve / frames, double(iterations) / frames, refactors, frames);
+  if (nonlinear && iterations > 0)
+    std::printf("          assembly per quadrature point %.2f us (wall, order 2: energy, force, stiffness)\n",
+                1e6 * assembly / iterations / info.quadrature_points);
+  std::printf("          tip deflection %.6e m at t = %.3f\n", -s.displacement(tip).z(), s.time());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int nodes = argc > 1 ? std::atoi(argv[1]) : 500;
+  const int linear_frames = argc > 2 ? std::atoi(argv[2]) : 200;
+  const int nonlinear_frames = argc > 3 ? std::atoi(argv[3]) : 20;
+  const std::string only = std::getenv("PS_FRAME_CASE") ? std::getenv("PS_FRAME_CASE") : "";
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  log::set_level(std::getenv("PS_VERBOSE") ? log::Level::verbose : log::Level::quiet);
+  const testing::AnalyticShape plate = testing::plate(1.0, 0.5, 3000);
+  const Case cases[] = {
+      {"cubic eta 5.5 KKT (LU)", Basis::cubic, 5.5, KktSolver::lu},
+      {"cubic eta 5.5 elimination", Basis::cubic, 5.5, KktSolver::elimination},
+      {"cubic eta 4.5 elimination", Basis::cubic, 4.5, KktSolver::elimination},
+      {"quadratic eta 4.5 elimin.", Basis::quadratic, 4.5, KktSolver::elimination},
+      {"cubic eta 5.5 elim+reuse", Basis::cubic, 5.5, KktSolver::elimination, true},
+      {"quadratic eta 4.5 el+reuse", Basis::quadratic, 4.5, KktSolver::elimination, true},
+  };
+  for (const Case& c : cases) {
+    if (!only.empty() && std::string(c.name).find(only) == std::string::npos) continue;
+    if (c.reuse_tangent) continue;  // a nonlinear option
+    try {
+      run_case(plate, c, nodes, false, linear_frames);
+    } catch (const std::exception& e) {
+      std::printf("linear    %-26s FAILED: %s\n", c.name, e.what());
+    }
+  }
+  for (const Case& c : cases) {
+    if (!only.empty() && std::string(c.name).find(only) == std::string::npos) continue;
+    try {
+      run_case(plate, c, nodes, true, nonlinear_frames);
+    } catch (const std::exception& e) {
+      std::printf("nonlinear %-26s FAILED: %s\n", c.name, e.what());
+    }
+  }
+  return 0;
+}

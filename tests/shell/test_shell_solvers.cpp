@@ -1,0 +1,233 @@
+// The fast solver paths against the reference ones (issue 5 acceptance 7) and Newton in SI units:
+// - null-space elimination + CHOLMOD gives the KKT (UMFPACK) displacement and reactions to 1e-10,
+//   statically and over a run of linear and nonlinear frames;
+// - the linear frame (factored once, back-substitution only) equals a Newton step on the same model;
+// - the nonlinear aluminium plate of the default scenario (E = 7e10, t = 2 mm) converges: the residual test
+//   is relative to the forces at play, not absolute;
+// - a Newton failure and a NaN stop the run with step, time, residual and the state kept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/shell/shell.h"
+#include "tests/shell/analytic_param.h"
+
+using namespace ps;
+using namespace ps::shell;
+
+namespace {
+
+// The default scenario's cantilever: 1 m × 0.5 m aluminium plate, clamped along x = −0.5, 2 N pulling each
+// free corner down, ramped over 0.1 s.
+struct Cantilever {
+  ps::shell::testing::AnalyticShape shape = ps::shell::testing::plate(1.0, 0.5, 2000);
+  std::vector<int> edge, corners;
+  int tip = -1;
+  Cantilever() {
+    for (std::size_t i = 0; i < shape.cloud->size(); ++i) {
+      const Vec3& x = shape.cloud->position(i);
+      if (x.x() < -0.5 + 1e-9) edge.push_back(int(i));
+      if ((x - Vec3(0.5, 0.25, 0)).norm() < 0.03 || (x - Vec3(0.5, -0.25, 0)).norm() < 0.03) corners.push_back(int(i));
+    }
+    tip = shape.cloud->nearest(Vec3(0.5, 0.25, 0));
+  }
+  ShellOptions options(bool nonlinear, KktSolver kkt, int nodes = 300) const {
+    ShellOptions o;
+    o.material.E = 7e10;
+    o.material.nu = 0.33;
+    o.material.thickness = 0.002;
+    o.material.density = 2700;
+    o.damping_mass = 2.0;
+    o.nonlinear = nonlinear;
+    o.kkt = kkt;
+    o.discretization.target_nodes = nodes;
+    o.discretization.basis = Basis::cubic;
+    return o;
+  }
+  void load(Shell& s) const {
+    s.clamp(edge);
+    s.force(corners, [](double t) { return Vec3(0, 0, -2.0 * std::min(t / 0.1, 1.0)); });
+  }
+};
+
+double max_abs(const Eigen::VectorXd& v) { return v.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+TEST(ShellSolvers, EliminationEqualsKktStatic) {
+  // Simply supported square plate under pressure, linear: one solve each way.
+  auto p = ps::shell::testing::plate(1.0, 1.0, 1500);
+  std::vector<int> edge;
+  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
+    const Vec3& x = p.cloud->position(i);
+    if (std::abs(std::abs(x.x()) - 0.5) < 1e-9 || std::abs(std::abs(x.y()) - 0.5) < 1e-9) edge.push_back(int(i));
+  }
+  Eigen::VectorXd u[2];
+  for (int k = 0; k < 2; ++k) {
+    ShellOptions o;
+    o.material.E = 1e7;
+    o.material.thickness = 0.01;
+    o.nonlinear = false;
+    o.discretization.target_nodes = 200;
+    o.discretization.basis = Basis::cubic;
+    o.kkt = k == 0 ? KktSolver::lu : KktSolver::elimination;
+    Shell s(*p.cloud, p.param, o);
+    s.fix(edge, "xyz");
+    s.pressure([](double) { return -1.0; });
+    const StaticResult r = s.solve_static({});
+    EXPECT_LT(r.residual, 1e-10);
+    u[k] = s.nodal_displacements();
+  }
+  ASSERT_GT(max_abs(u[0]), 0);
+  EXPECT_LT(max_abs(u[1] - u[0]) / max_abs(u[0]), 1e-10);
+}
+
+TEST(ShellSolvers, EliminationMultipliersEqualKktReactions) {
+  // The reactions of a clamped plate: λ from G_d⁻ᵀ(b − A x)_d against the KKT unknowns, and their resultant
+  // balances the applied load (vertical equilibrium: Σ reactions = total pressure force).
+  auto p = ps::shell::testing::plate(1.0, 1.0, 1500);
+  std::vector<int> edge;
+  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
+    const Vec3& x = p.cloud->position(i);
+    if (std::abs(std::abs(x.x()) - 0.5) < 1e-9 || std::abs(std::abs(x.y()) - 0.5) < 1e-9) edge.push_back(int(i));
+  }
+  ShellOptions o;
+  o.material.E = 1e7;
+  o.material.thickness = 0.01;
+  o.nonlinear = false;
+  o.discretization.target_nodes = 150;
+  o.discretization.basis = Basis::quadratic;
+  Shell s(*p.cloud, p.param, o);
+  s.fix(edge, "xyz");
+  s.pressure([](double) { return -2.0; });
+  const Assembler& as = s.assembler();
+  const SparseMatrix K = as.assemble(Eigen::VectorXd::Zero(as.dofs()), 2).stiffness;
+  const LoadEvaluation f = s.loads().evaluate(as, Eigen::VectorXd::Zero(as.dofs()), 0, false);
+  s.solve_static({});  // builds the reduced constraints
+  // The same constraints through the public pieces: fix rows from the shell's own reduction.
+  ConstrainedSolver a, b;
+  Constraints c;
+  c.fix(s.discretization().at_points(edge), "xyz");
+  const Constraints::Reduced red = c.reduce(as.dofs());
+  a.set_constraints(red.G);
+  b.set_constraints(red.G);
+  a.set_kkt_solver(KktSolver::lu);
+  b.set_kkt_solver(KktSolver::elimination);
+  a.factorize(K, true, "test");
+  b.factorize(K, true, "test");
+  const Eigen::VectorXd xa = a.solve(f.force), xb = b.solve(f.force);
+  EXPECT_LT(max_abs(xb - xa) / max_abs(xa), 1e-10);
+  EXPECT_LT(max_abs(red.G * xb), 1e-12 * max_abs(xb));
+  const Eigen::VectorXd la = a.multipliers(), lb = b.multipliers();
+  ASSERT_EQ(la.size(), lb.size());
+  EXPECT_LT(max_abs(lb - la) / max_abs(la), 1e-8);
+  // Σ_z (Gᵀλ) = Σ_z f: the reactions carry the whole pressure load (2 N/m² on 1 m²).
+  const Eigen::VectorXd R = red.G.transpose() * lb;
+  double rz = 0, fz = 0;
+  for (int I = 0; I < as.dofs() / 3; ++I) rz += R[3 * I + 2], fz += f.force[3 * I + 2];
+  EXPECT_NEAR(fz, -2.0, 1e-6);
+  EXPECT_NEAR(rz, fz, 1e-8);
+}
+
+TEST(ShellSolvers, LinearFramesEqualKktFrames) {
+  // 40 backward-Euler frames of the SI cantilever: the factored-once elimination path against the KKT path.
+  Cantilever c;
+  Eigen::VectorXd u[2];
+  for (int k = 0; k < 2; ++k) {
+    Shell s(*c.shape.cloud, c.shape.param, c.options(false, k == 0 ? KktSolver::lu : KktSolver::elimination, 200));
+    c.load(s);
+    const RunReport r = s.run({0.005, 40, Integrator::backward_euler});
+    EXPECT_EQ(r.factorizations, 1);
+    u[k] = s.nodal_displacements();
+  }
+  ASSERT_GT(max_abs(u[0]), 1e-3);  // centimetres of tip deflection
+  EXPECT_LT(max_abs(u[1] - u[0]) / max_abs(u[0]), 1e-10);
+}
+
+TEST(ShellSolvers, NonlinearSiPlateConvergesAndMatchesKkt) {
+  // The model the default scenario wants: geometrically nonlinear, SI units. Session 1's test stalled at a
+  // relative residual of 1e-6 (the roundoff of internal forces of order E·t = 1.4e8 N/m). Three solver
+  // paths: KKT + full Newton (reference), elimination + full Newton, elimination + kept tangent.
+  Cantilever c;
+  Eigen::VectorXd u[3];
+  Vec3 tip[3];
+  const int steps = 20;  // to t = 0.1: the end of the ramp
+  for (int k = 0; k < 3; ++k) {
+    ShellOptions o = c.options(true, k == 0 ? KktSolver::lu : KktSolver::elimination, 120);
+    o.reuse_tangent = k == 2;
+    Shell s(*c.shape.cloud, c.shape.param, o);
+    c.load(s);
+    int iterations = 0, refactored = 0;
+    for (int step = 0; step < steps; ++step) {
+      const StepReport r = s.step(0.005, Integrator::backward_euler);
+      EXPECT_LE(r.iterations, 8) << "step " << step + 1;
+      EXPECT_LT(r.residual, 1e-4);
+      iterations += r.iterations;
+      refactored += r.refactored ? 1 : 0;
+    }
+    std::printf("nonlinear SI plate (%s): %.2f Newton iterations per step, %d of %d steps refactored, tip w %.6e m\n",
+                k == 0 ? "KKT" : k == 1 ? "elimination" : "kept tangent", double(iterations) / steps, refactored, steps,
+                s.displacement(c.tip).z());
+    u[k] = s.nodal_displacements();
+    tip[k] = s.displacement(c.tip);
+  }
+  EXPECT_LT(max_abs(u[1] - u[0]) / max_abs(u[0]), 1e-8);
+  EXPECT_LT(max_abs(u[2] - u[0]) / max_abs(u[0]), 1e-5);  // converged to the Newton tolerance, not to roundoff
+  // Against the linear model at the same time: small rotations (tip ~ 1.5 cm on 1 m), so the two agree closely.
+  Shell lin(*c.shape.cloud, c.shape.param, c.options(false, KktSolver::elimination, 120));
+  c.load(lin);
+  lin.run({0.005, steps, Integrator::backward_euler});
+  const double wl = lin.displacement(c.tip).z();
+  std::printf("linear tip w %.6e m (nonlinear / linear %.4f)\n", wl, tip[1].z() / wl);
+  EXPECT_LT(wl, -1e-3);
+  EXPECT_NEAR(tip[1].z() / wl, 1.0, 0.02);
+}
+
+TEST(ShellSolvers, NewtonFailureNamesStepTimeResidualAndKeptState) {
+  Cantilever c;
+  const ShellOptions o = c.options(true, KktSolver::elimination, 120);
+  Shell s(*c.shape.cloud, c.shape.param, o);
+  c.load(s);
+  s.step(0.005);
+  // One Newton iteration allowed: the second step cannot converge.
+  DynamicsOptions d;
+  d.damping_mass = o.damping_mass;
+  d.max_iterations = 1;
+  Constraints cons;
+  cons.fix(s.discretization().at_points(c.edge), "xyz");
+  Dynamics dyn(s.assembler(), cons.reduce(s.assembler().dofs()).G, ConstraintMethod::lagrange, 1, d);
+  DynamicState st;
+  st.step = 7;
+  st.time = 0.035;
+  try {
+    dyn.step(st, s.loads(), 0.005, Integrator::backward_euler);
+    FAIL() << "expected a Newton failure";
+  } catch (const ps::Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step 8 at t = 0.040000"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Newton did not converge in 1 iterations"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("residual"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("state of step 7 at t = 0.035000 is kept"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(st.step, 7);  // untouched
+  EXPECT_NEAR(st.time, 0.035, 1e-15);
+}
+
+TEST(ShellSolvers, NonFiniteNonlinearStateStopsTheRun) {
+  // A load that turns NaN mid-run: the nonlinear run stops at that step, keeps the last good state.
+  Cantilever c;
+  Shell s(*c.shape.cloud, c.shape.param, c.options(true, KktSolver::elimination, 120));
+  s.clamp(c.edge);
+  s.force(c.corners, [](double t) { return t > 0.012 ? Vec3(0, 0, NAN) : Vec3(0, 0, -1); });
+  try {
+    s.run({0.005, 10, Integrator::backward_euler});
+    FAIL() << "expected an error";
+  } catch (const ps::Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step 3 at t = 0.015"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("t = 0.010000 is kept"), std::string::npos) << msg;
+  }
+  EXPECT_NEAR(s.time(), 0.010, 1e-12);
+  EXPECT_TRUE(s.nodal_displacements().allFinite());
+}
