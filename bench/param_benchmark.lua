@@ -44,7 +44,7 @@ if what == "bunny" or what == "all" then
   opened:normal(1)
   local nb = #opened:boundaries()
   local t0, c0 = ps.clock(), os.clock()
-  local p = ps.parameterize(opened, {genus = 0})
+  local p = ps.parameterize(opened)
   local s, cpu = ps.clock() - t0, os.clock() - c0
   local i = p:info()
   local d = p:distortion()

@@ -2,7 +2,7 @@
 -- the bottom (3 boundaries: genus 0, b - 1 = 2 holomorphic 1-forms, 2g - 2 + b = 1 zero), parameterized
 -- with the most uniform combination of the two boundary forms; θ1, θ2 exported for ParaView.
 --   pointshell scripts/203_bunny_parameterization.lua [bunny00.off]
--- The genus is given (genus = 0): the Morse-function detection does not survive this scan yet (docs/param.md).
+-- The genus is found, not given: the fair Morse function has the 3 boundaries as extrema and 1 saddle (χ = 2).
 local data = os.getenv("POINTSHELL_TEST_DATA")
 local path = ps.args[1] or (data and data .. "/data/meshes/bunny00.off")
 if not path then
@@ -13,7 +13,7 @@ local bunny = ps.load(path)
 local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fig4.lua")(bunny)
 
 local t0, c0 = ps.clock(), os.clock()
-local p = ps.parameterize(opened, {genus = 0})
+local p = ps.parameterize(opened)
 local wall, cpu = ps.clock() - t0, os.clock() - c0
 local info = p:info()
 local d = p:distortion()
