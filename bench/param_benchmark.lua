@@ -1,7 +1,8 @@
 -- Parameterization benchmark (issue 3 acceptance 1 and 6): the torus modulus ladder for both Laplacians
 -- (points vs error vs time), the opened bunny, and a 200,000-point torus with the process's peak memory.
 --   pointshell bench/param_benchmark.lua [bunny00.off] [ladder|bunny|big|all]
--- Single-threaded (the stages run on one core). Times are wall clock on a shared machine.
+-- Single-threaded (the stages run on one core). Prints the call's wall and process CPU time (CPU is the comparable
+-- figure on the shared machine; the per-stage split is wall clock) and, for "big", the peak memory (VmHWM).
 local path = ps.args[1] or ((os.getenv("POINTSHELL_TEST_DATA") or "build/test-data") .. "/data/meshes/bunny00.off")
 local what = ps.args[2] or "all"
 
