@@ -33,8 +33,6 @@ TEST(PatchesShell, DiscretizeTheDoubleTorus) {
   // (node spacing ≈ the tube radius 0.3 at 400 nodes). The largest error (0.7, near a corner of the big
   // cylinder where its slice meets its top seam) does not shrink with more nodes: docs/param-topology.md.
   EXPECT_LT(d.fit.relative_rms, 0.02);
-  std::printf("nodes %zu, fit rms %.3g (relative %.3g), max %.3g\n", d2.nodes.size(), d2.fit.rms, d2.fit.relative_rms, d2.fit.max);
-  }
   std::printf("nodes %zu, fit rms %.3g (relative %.3g), max %.3g\n", d.nodes.size(), d.fit.rms, d.fit.relative_rms,
               d.fit.max);
 }
