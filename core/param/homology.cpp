@@ -42,7 +42,27 @@ std::vector<int> descending_starts(const pointcloud::Cloud& cloud, const std::ve
   const Vec3& c = cloud.position(std::size_t(s.point));
   const auto& fr = cloud.frames()[std::size_t(s.point)];
   std::vector<std::pair<double, int>> ring;
-  for (int q : cloud.tree().radius(c, s.ring_outer)) {
+  // The ball as reached through the 8-neighbour graph, not in space: on knot1.off the Euclidean ball of
+  // a saddle's ring held the facing strand too, and its sectors (14 instead of 2).
+  std::vector<int> ball;
+  {
+    const auto& nb = cloud.neighbours(8);
+    std::vector<char> seen(cloud.size(), 0);
+    std::vector<int> stack{s.point};
+    seen[std::size_t(s.point)] = 1;
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      ball.push_back(p);
+      for (int j = 0; j < nb.k; ++j) {
+        const int q = nb.of(std::size_t(p))[j];
+        if (seen[std::size_t(q)] || (cloud.position(std::size_t(q)) - c).norm() > s.ring_outer) continue;
+        seen[std::size_t(q)] = 1;
+        stack.push_back(q);
+      }
+    }
+  }
+  for (int q : ball) {
     Vec3 d = cloud.position(std::size_t(q)) - c;
     if (d.norm() >= s.ring_inner) ring.push_back({std::atan2(d.dot(fr.t2), d.dot(fr.t1)), q});
   }

@@ -63,7 +63,36 @@ std::vector<double> graph_distances(const pointcloud::Cloud& cloud, int k, const
   return dist;
 }
 
+namespace {
+MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& options);
+}
+
+// The umbrella graph of k = 12 joins facing sheets where a thin tube's strands pass close (knot1.off: tube
+// ~0.1 wide at spacing 0.024): its harmonic function then shows 1 saddle (χ = 1, no surface). Measured on
+// knot1 with k = 8: 2 saddles, genus 1, for every ring size tried (inner 1.5–3 spacings, width 1–2.5),
+// while k = 12 gave χ = 1 for 8 of the 9 ring sizes and a silent genus 0 for one. So when the counts are
+// inconsistent at the requested k, the sparser graph is tried once before giving up (the error is the
+// first attempt's).
 MorseFunction fair_morse_function(const pointcloud::Cloud& cloud, const MorseOptions& options) {
+  try {
+    return morse_with(cloud, options);
+  } catch (const Error& first) {
+    if (options.k <= 8) throw;
+    MorseOptions sparse = options;
+    sparse.k = 8;
+    try {
+      MorseFunction m = morse_with(cloud, sparse);
+      log::detail(std::string("Morse function: k = ") + std::to_string(options.k) + " failed (" + first.what() +
+                  "); k = 8 gives genus " + std::to_string(m.genus));
+      return m;
+    } catch (const Error&) {
+      throw first;
+    }
+  }
+}
+
+namespace {
+MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& options) {
   log::ScopedTimer timer("morse function");
   const std::size_t n = cloud.size();
   require(options.k >= 6, "Morse function: k must be at least 6");
@@ -186,5 +215,7 @@ MorseFunction fair_morse_function(const pointcloud::Cloud& cloud, const MorseOpt
   timer.set_extra(what.str() + ", genus " + std::to_string(m.genus));
   return m;
 }
+
+}  // namespace
 
 }  // namespace ps::param

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/common/error.h"
+#include "core/io/read_points.h"
 #include "core/param/homology.h"
 #include "core/param/laplacian.h"
 #include "core/param/morse.h"
@@ -381,4 +382,15 @@ TEST(Patches, DoubleTorusCylindersAndSeams) {
   EXPECT_LE(unexplained, checked / 100);
   EXPECT_LT(worst, c.spacing());
   EXPECT_LT(p.distortion_mean, 1.05);
+}
+
+// === knot1.off (libcgal-demo, 3,200 vertices, a trefoil tube ~0.1 wide at spacing 0.024): the k = 12
+// umbrella graph joins facing strands (χ = 1 came out); the fair Morse function retries with k = 8 and
+// finds the torus. The homology loops on it still fail (their periods are not integers): a clear error.
+TEST(Morse, Knot1IsATorusWithTheSparserGraph) {
+  pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/knot1.off").data.positions);
+  auto m = param::fair_morse_function(c);
+  EXPECT_EQ(m.genus, 1);
+  EXPECT_EQ(m.saddle_count, 2);
+  EXPECT_THROW(param::parameterize(c), Error);
 }
