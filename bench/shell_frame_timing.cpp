@@ -67,7 +67,7 @@ void run_case(const testing::AnalyticShape& plate, const Case& c, int nodes, boo
   const double c0 = cpu_seconds();
   const StepReport first = s.step(dt);
   const double setup = cpu_seconds() - c0;
-  double assembly = 0, factor = 0, solve = 0;
+  double assembly = 0, factor = 0, solve = 0, assembly_cpu = 0, factor_cpu = 0, solve_cpu = 0;
   int iterations = 0, refactors = 0;
   const double c1 = cpu_seconds();
   for (int k = 0; k < frames; ++k) {
@@ -75,6 +75,9 @@ void run_case(const testing::AnalyticShape& plate, const Case& c, int nodes, boo
     assembly += r.assembly_seconds;
     factor += r.factor_seconds;
     solve += r.solve_seconds;
+    assembly_cpu += r.assembly_cpu;
+    factor_cpu += r.factor_cpu;
+    solve_cpu += r.solve_cpu;
     iterations += r.iterations;
     refactors += r.refactored ? 1 : 0;
   }
@@ -83,13 +86,28 @@ void run_case(const testing::AnalyticShape& plate, const Case& c, int nodes, boo
   std::printf("%-9s %-27s nodes %4d  dofs %5d  constraints %3d  q-points %5d  nodes/q %4.1f\n",
               nonlinear ? "nonlinear" : "linear", c.name, info.nodes, info.dofs, s.info().independent_constraints,
               info.quadrature_points, info.mean_active_nodes);
-  std::printf("          first frame %.1f ms CPU (factor %.1f ms wall)  |  frame %.3f ms CPU:"
-              " assembly %.3f  factor %.3f  solve %.3f ms wall/frame, %.2f Newton its/frame, %d of %d frames refactored\n",
-              1e3 * setup, 1e3 * first.factor_seconds, 1e3 * per, 1e3 * assembly / frames, 1e3 * factor / frames,
-              1e3 * solve / frames, double(iterations) / frames, refactors, frames);
-  if (nonlinear && iterations > 0)
-    std::printf("          assembly per quadrature point %.2f us (wall, order 2: energy, force, stiffness)\n",
-                1e6 * assembly / iterations / info.quadrature_points);
+  std::printf("          first frame %.1f ms CPU (factorization %.1f ms CPU)\n", 1e3 * setup, 1e3 * first.factor_cpu);
+  std::printf("          frame %.3f ms CPU = assembly %.3f + factorization %.3f + solve %.3f + rest %.3f ms CPU;"
+              " %.2f Newton its, %d of %d frames refactored\n",
+              1e3 * per, 1e3 * assembly_cpu / frames, 1e3 * factor_cpu / frames, 1e3 * solve_cpu / frames,
+              1e3 * (per - (assembly_cpu + factor_cpu + solve_cpu) / frames), double(iterations) / frames, refactors,
+              frames);
+  if (nonlinear) {
+    // Per-quadrature-point cost of the two assembly orders at the final state (CPU, 5 repetitions each).
+    const Assembler& as = s.assembler();
+    AssemblyResult ar;
+    double per_order[3] = {0, 0, 0};
+    for (int order = 1; order <= 2; ++order) {
+      as.assemble_into(s.nodal_displacements(), order, ar);
+      const double a0 = cpu_seconds();
+      for (int k = 0; k < 5; ++k) as.assemble_into(s.nodal_displacements(), order, ar);
+      per_order[order] = (cpu_seconds() - a0) / 5;
+    }
+    std::printf("          assembly per quadrature point: forces %.2f us, forces + stiffness %.2f us CPU"
+                " (%.1f / %.1f ms per assembly)\n",
+                1e6 * per_order[1] / info.quadrature_points, 1e6 * per_order[2] / info.quadrature_points,
+                1e3 * per_order[1], 1e3 * per_order[2]);
+  }
   std::printf("          tip deflection %.6e m at t = %.3f\n", -s.displacement(tip).z(), s.time());
 }
 

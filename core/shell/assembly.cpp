@@ -131,7 +131,8 @@ void Assembler::assemble_into(const Eigen::VectorXd& u, int order, AssemblyResul
   // Work storage sized once per call (no allocation per quadrature point).
   std::size_t mmax = 0;
   for (const auto& qp : model_.quadrature) mmax = std::max(mmax, qp.shape.nodes.size());
-  Eigen::Matrix<double, 5, Eigen::Dynamic> P(5, Eigen::Index(mmax));
+  Eigen::Matrix<double, 5, Eigen::Dynamic> P(5, Eigen::Index(mmax)), D(5, Eigen::Index(mmax));
+  Eigen::Matrix<double, Eigen::Dynamic, 5> DT(Eigen::Index(mmax), 5);
   Eigen::MatrixXd Krs[6];
   for (auto& k : Krs) k.resize(Eigen::Index(mmax), Eigen::Index(mmax));
   // (r, s) component pairs with r ≤ s; the block (s, r) is the transpose (the Hessian is symmetric).
@@ -166,13 +167,16 @@ void Assembler::assemble_into(const Eigen::VectorXd& u, int order, AssemblyResul
     // K(3a+r, 3b+s) = Σ_{β,γ} φ_a,β φ_b,γ h(3β+r, 3γ+s): for each component pair (r, s) the n×n block
     // K^{rs} = Dᵀ H^{rs} D with D the 5×n derivative rows and H^{rs} the 5×5 slice of h — two small dense
     // products (Eigen's GEMM kernels) instead of a 3n×3n loop; six pairs by symmetry.
-    const auto D = d.bottomRows<5>();
+    // Contiguous copies of D and Dᵀ; coefficient-based (lazy) products: at m ≈ 20–30 nodes the blocked GEMM
+    // path's packing costs more than the arithmetic (measured 19 → see BENCHMARKS.md µs per point).
+    D.leftCols(m) = d.bottomRows<5>();
+    DT.topRows(m) = D.leftCols(m).transpose();
     for (int p = 0; p < 6; ++p) {
       Eigen::Matrix<double, 5, 5> H;
       for (int b = 0; b < 5; ++b)
         for (int c = 0; c < 5; ++c) H(b, c) = w * e.hessian(3 * b + pair_r[p], 3 * c + pair_s[p]);
-      P.leftCols(m).noalias() = H * D;
-      Krs[p].topLeftCorner(m, m).noalias() = D.transpose() * P.leftCols(m);
+      P.leftCols(m).noalias() = H.lazyProduct(D.leftCols(m));
+      Krs[p].topLeftCorner(m, m).noalias() = DT.topRows(m).lazyProduct(P.leftCols(m));
     }
     const int* sc = scatter_[q].data();
     // Column (b, s) of the point's block: rows (a, r) = K^{rs}(a, b), K^{rs} = (K^{sr})ᵀ for r > s.

@@ -2,11 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 #include "core/common/error.h"
 #include "core/common/log.h"
 
 namespace ps::shell {
+
+namespace {
+
+// Process CPU time (s): the split of a frame on a shared, loaded machine (wall time counts other jobs).
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+}  // namespace
 
 Integrator parse_integrator(const std::string& name) {
   if (name == "backward_euler") return Integrator::backward_euler;
@@ -123,9 +135,10 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
 
   if (linear) {
     if (!cached_ || cached_dt_ != dt || cached_integrator_ != integ) {
-      const double tf = log::now();
+      const double tf = log::now(), c = cpu_now();
       solver_.factorize(effective(c0, c1, K0_), true, "step");
       rep.factor_seconds = log::now() - tf;
+      rep.factor_cpu = cpu_now() - c;
       rep.refactored = true;
       ++factorizations_;
       cached_ = true;
@@ -141,9 +154,10 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
     rhs_.noalias() += M_ * at_;
     if (o_.damping_stiffness != 0) rhs_.noalias() += o_.damping_stiffness * (K0_ * vt_);
     if (o_.damping_mass != 0) at_ -= o_.damping_mass * vt_;
-    const double ts = log::now();
+    const double ts = log::now(), c = cpu_now();
     Eigen::VectorXd u = solver_.solve(rhs_);
     rep.solve_seconds = log::now() - ts;
+    rep.solve_cpu = cpu_now() - c;
     rep.iterations = 1;
     if (!u.allFinite()) throw fail("the displacement is not finite", NAN);
     s.u = std::move(u);
@@ -159,9 +173,13 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
     double previous = 0;  // residual of the previous iteration (contraction rate of a kept tangent)
     for (int it = 0;; ++it) {
       const LoadEvaluation f = loads.evaluate(as_, u, t1, true);
-      // The residual first (forces only, order 1); the stiffness only when a new tangent is factored.
-      as_.assemble_into(u, 1, ar);
+      // The residual first (forces only, order 1); the stiffness only when a new tangent is factored (at once
+      // in the first iteration of full Newton, which always needs it).
+      const bool tangent_now = it == 0 && (!o_.reuse_tangent || !tangent_valid_);
+      double c = cpu_now();
+      as_.assemble_into(u, tangent_now ? 2 : 1, ar);
       rep.assembly_seconds += ar.seconds;
+      rep.assembly_cpu += cpu_now() - c;
       Eigen::VectorXd inertia = M_ * (c0 * u - at_);
       Eigen::VectorXd r = f.force - inertia - ar.gradient;
       if (o_.damping_mass != 0 || o_.damping_stiffness != 0) r -= C_ * (c1 * u - vt_);
@@ -191,21 +209,29 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
                          f.has_tangent;
       previous = rel;
       if (fresh) {
-        as_.assemble_into(u, 2, ar);
-        rep.assembly_seconds += ar.seconds;
+        if (!tangent_now) {
+          c = cpu_now();
+          as_.assemble_into(u, 2, ar);
+          rep.assembly_seconds += ar.seconds;
+          rep.assembly_cpu += cpu_now() - c;
+        }
         // T = c0 M + c1 C + K_T − ∂f_ext/∂u, formed in the stiffness storage (same pattern every iteration).
         add_inertia(ar.stiffness, c0, c1);
         if (f.has_tangent) ar.stiffness -= f.tangent;
         const double tf = log::now();
+        c = cpu_now();
         solver_.factorize(ar.stiffness, f.symmetric, "step");
         rep.factor_seconds += log::now() - tf;
+        rep.factor_cpu += cpu_now() - c;
         ++factorizations_;
         rep.refactored = true;
         tangent_valid_ = !f.has_tangent;
       }
       const double ts = log::now();
+      c = cpu_now();
       const Eigen::VectorXd du = solver_.solve(r);
       rep.solve_seconds += log::now() - ts;
+      rep.solve_cpu += cpu_now() - c;
       if (lambda.size() > 0) lambda = solver_.multipliers();  // r = T du + Gᵀλ: λ is the total reaction
       u += du;
       correction = du.norm();

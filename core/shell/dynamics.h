@@ -46,7 +46,8 @@ struct StepReport {
   int iterations = 0;
   double residual = 0;
   bool refactored = false;
-  double assembly_seconds = 0, factor_seconds = 0, solve_seconds = 0, seconds = 0;
+  double assembly_seconds = 0, factor_seconds = 0, solve_seconds = 0, seconds = 0;  // wall
+  double assembly_cpu = 0, factor_cpu = 0, solve_cpu = 0;  // process CPU time of the same phases
 };
 
 class Dynamics {
