@@ -60,6 +60,38 @@ int l_load(lua_State* L) {
   });
 }
 
+// ps.cloud(points [, normals]): a cloud from a script's own coordinates, checked like a file's.
+int l_cloud(lua_State* L) {
+  return guarded(L, "ps.cloud", [&] {
+    check_max_args(L, 2);
+    auto list = [&](int idx, const char* what) {
+      if (lua_type(L, idx) != LUA_TTABLE)
+        throw ArgError(std::string(what) + " must be a list of {x, y, z} (got " + luaL_typename(L, idx) + ")");
+      Points out(lua_rawlen(L, idx));
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        lua_rawgeti(L, idx, lua_Integer(i + 1));
+        out[i] = check_vec3(L, -1, (std::string(what) + "[" + std::to_string(i + 1) + "]").c_str());
+        lua_pop(L, 1);
+      }
+      return out;
+    };
+    io::PointData d;
+    d.positions = list(1, "points");
+    if (!lua_isnoneornil(L, 2)) {
+      d.normals = list(2, "normals");
+      if (d.normals.size() != d.positions.size())
+        throw ArgError("normals has " + std::to_string(d.normals.size()) + " entries for " +
+                       std::to_string(d.positions.size()) + " points");
+    }
+    if (d.positions.empty()) throw ArgError("points is empty");
+    io::validate_points(d, "points");
+    std::size_t merged = io::merge_duplicates(d);
+    if (merged) log::warn("ps.cloud: merged " + std::to_string(merged) + " duplicate point" + (merged == 1 ? "" : "s"));
+    push_cloud(L, Cloud(std::move(d.positions), std::move(d.normals)));
+    return 1;
+  });
+}
+
 pointcloud::shapes::Sampling sampling(const Options& o, int default_n) {
   pointcloud::shapes::Sampling s;
   s.n = int(o.integer("n", default_n));
@@ -327,7 +359,7 @@ void open_pointcloud(lua_State* L) {
   lua_setfield(L, -2, "__tostring");
   lua_pop(L, 1);
 
-  static const luaL_Reg fns[] = {{"load", l_load}, {nullptr, nullptr}};
+  static const luaL_Reg fns[] = {{"load", l_load}, {"cloud", l_cloud}, {nullptr, nullptr}};
   register_functions(L, nullptr, fns);
   static const luaL_Reg shapes[] = {{"sphere", l_sphere},
                                     {"torus", l_torus},

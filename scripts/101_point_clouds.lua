@@ -34,3 +34,16 @@ coarse:save("out/coarse.ply")
 assert(ps.load("out/coarse.ply"):count() == coarse:count())
 c:export("out/cloud.vtp")
 print("wrote out/coarse.ply and out/cloud.vtp")
+
+-- A cloud from the script's own coordinates (a ring of 100 points plus one repeated: merged).
+local ring = {}
+for i = 1, 100 do
+  local a = 2 * math.pi * i / 100
+  ring[i] = {math.cos(a), math.sin(a), 0}
+end
+ring[101] = {ring[1][1], ring[1][2], ring[1][3]}
+local own = ps.cloud(ring)
+assert(own:count() == 100, "ps.cloud: expected the duplicate merged, got " .. own:count())
+local p50 = own:position(50)
+assert(math.abs(p50[1] - ring[50][1]) < 1e-15 and math.abs(p50[2] - ring[50][2]) < 1e-15)
+print(string.format("ps.cloud: %d points from a Lua list", own:count()))

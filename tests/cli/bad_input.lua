@@ -34,6 +34,9 @@ function cases.duplicates()
   print("count " .. c:count())
 end
 function cases.wrong_argument_type() ps.load(42) end
+function cases.cloud_nan() ps.cloud({{0, 0, 0}, {1, 0 / 0, 0}, {0, 1, 0}}) end
+function cases.cloud_bad_entry() ps.cloud({{0, 0, 0}, {1, 0}}) end
+function cases.cloud_empty() ps.cloud({}) end
 function cases.unknown_option() ps.shapes.torus{radius = 2} end
 function cases.bad_choice() ps.shapes.sphere{n = 100}:estimate_normals{method = "svd"} end
 function cases.index_out_of_range() ps.shapes.sphere{n = 100}:position(0) end
