@@ -68,7 +68,8 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
       }
     }
     bool converged = false;
-    double rel = 0;
+    double rel = 0, correction = 0;
+    const Eigen::VectorXd start = u;  // the load step's starting state (after the predictor)
     for (int it = 0; it < o.max_iterations; ++it) {
       LoadEvaluation f = loads.evaluate(as, u, time, true, scale);
       as.assemble_into(u, 2, ar);
@@ -83,7 +84,11 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
       if (!std::isfinite(rel))
         throw Error("solve_static: the residual is not finite at load step " + std::to_string(step) + ", iteration " +
                     std::to_string(it) + " (the model has diverged)");
-      if (rel <= o.tolerance && it > 0) {
+      // Or: residual below √tol and the last correction below 100·tol of the load step's displacement increment.
+      // In SI units (E·t ~ 1e8 N/m against loads of a few N) the residual bottoms out at the roundoff of the
+      // internal forces (~1e-6 of the load) while the displacement no longer changes (docs/shell.md "Solvers").
+      if (it > 0 && (rel <= o.tolerance ||
+                     (rel <= std::sqrt(o.tolerance) && correction <= 100 * o.tolerance * (u - start).norm()))) {
         converged = true;
         break;
       }
@@ -141,6 +146,7 @@ StaticResult solve_static(const Assembler& as, Loads& loads, ConstrainedSolver& 
         }
       }
       u += alpha * du;
+      correction = alpha * du.norm();
       if (lambda.size() > 0) lambda = (1 - alpha) * lambda + alpha * mu;
       if (!u.allFinite())
         throw Error("solve_static: the displacement is not finite at load step " + std::to_string(step) + ", iteration " +

@@ -13,7 +13,7 @@ namespace ps::shell {
 
 struct StaticOptions {
   int steps = 1;              // load steps (nonlinear)
-  double tolerance = 1e-8;    // on ‖f_ext − f_int − Gᵀλ‖ / max(‖f_ext‖, ε)
+  double tolerance = 1e-8;    // on ‖f_ext − f_int − Gᵀλ‖ / max(‖f_ext‖, ε), or √tol and a correction ≤ 100·tol
   int max_iterations = 30;    // Newton iterations per load step
   bool line_search = true;
 };

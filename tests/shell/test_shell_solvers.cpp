@@ -9,6 +9,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+
+#include "core/common/log.h"
 
 #include "core/shell/shell.h"
 #include "tests/shell/analytic_param.h"
@@ -182,6 +185,30 @@ TEST(ShellSolvers, NonlinearSiPlateConvergesAndMatchesKkt) {
   std::printf("linear tip w %.6e m (nonlinear / linear %.4f)\n", wl, tip[1].z() / wl);
   EXPECT_LT(wl, -1e-3);
   EXPECT_NEAR(tip[1].z() / wl, 1.0, 0.02);
+}
+
+TEST(ShellSolvers, NonlinearStaticSiPlateConverges) {
+  // The same SI cantilever statically: nonlinear Newton in one load step against the linear solution.
+  if (std::getenv("PS_VERBOSE")) ps::log::set_level(ps::log::Level::verbose);
+  Cantilever c;
+  Vec3 tip[2];
+  for (int k = 0; k < 2; ++k) {
+    Shell s(*c.shape.cloud, c.shape.param, c.options(k == 1, KktSolver::elimination, 120));
+    s.clamp(c.edge);
+    s.force(c.corners, [](double) { return Vec3(0, 0, -2.0); });
+    const StaticResult r = s.solve_static({});
+    EXPECT_LT(r.residual, 1e-4);
+    // The first Newton step of a thin plate overshoots the membrane (residual ~300× the load); the energy line
+    // search recovers in ~20 iterations; the residual then reaches ~6e-8 of the load (roundoff level, above the
+    // 1e-8 tolerance) with the displacement no longer changing: converged by the correction test.
+    if (k == 1) {
+      EXPECT_LT(r.iterations, 30);
+    }
+    tip[k] = s.displacement(c.tip);
+  }
+  std::printf("static tip w: linear %.6e, nonlinear %.6e m\n", tip[0].z(), tip[1].z());
+  EXPECT_LT(tip[0].z(), -1e-3);
+  EXPECT_NEAR(tip[1].z() / tip[0].z(), 1.0, 0.02);  // ~2 cm on 1 m: small rotations
 }
 
 TEST(ShellSolvers, NewtonFailureNamesStepTimeResidualAndKeptState) {
