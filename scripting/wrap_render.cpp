@@ -56,7 +56,7 @@ int l_render(lua_State* L) {
       throw ArgError("cannot render a " + type + " (renderable: " + names + ")");
     }
     Options opt(L, 2, {"file", "width", "height", "color", "view", "camera", "colorbar", "title", "units",
-                       "checker_size", "isolines", "background", "antialias"});
+                       "checker_size", "isolines", "background", "antialias", "range", "clip"});
     render::ImageOptions o;
     o.file = opt.string("file", "");
     if (o.file.empty()) throw ArgError("option file is required (a .png path)");
@@ -71,6 +71,16 @@ int l_render(lua_State* L) {
     o.isolines = int(opt.integer("isolines", o.isolines));
     o.background = opt.vec3("background", o.background);
     o.antialias = opt.boolean("antialias", o.antialias);
+    if (opt.push("range") != LUA_TNIL) {
+      Vec2 r = check_vec2(L, -1, "option range");
+      lua_pop(L, 1);
+      if (!(r.x() < r.y())) throw ArgError("option range must be {min, max} with min < max");
+      o.range_min = r.x(), o.range_max = r.y();
+    } else {
+      lua_pop(L, 1);
+    }
+    o.clip = opt.number("clip", 0);
+    if (!(o.clip >= 0 && o.clip < 50)) throw ArgError("option clip must be a percentage in [0, 50)");
     SceneRequest request;
     request.view = opt.choice("view", "surface", {"surface", "domain"}) == "domain" ? render::View::domain
                                                                                       : render::View::surface;

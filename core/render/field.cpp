@@ -110,6 +110,28 @@ Rgb category_color(int label) {
   return kPalette[((label % n) + n) % n];
 }
 
+// The colour range the options ask for (scene.h ImageOptions: range_min/range_max, clip percent).
+static void apply_range(const std::vector<double>& values, const ImageOptions& o, double& lo, double& hi) {
+  require(o.clip >= 0 && o.clip < 50, "clip must be a percentage in [0, 50)");
+  if (o.clip > 0) {
+    std::vector<double> v;
+    v.reserve(values.size());
+    for (double x : values)
+      if (std::isfinite(x)) v.push_back(x);
+    if (!v.empty()) {
+      auto at = [&](double q) {
+        auto k = std::size_t(std::clamp(q, 0.0, 1.0) * double(v.size() - 1) + 0.5);
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+        return v[k];
+      };
+      lo = at(o.clip / 100), hi = at(1 - o.clip / 100);
+    }
+  }
+  if (std::isfinite(o.range_min)) lo = o.range_min;
+  if (std::isfinite(o.range_max)) hi = o.range_max;
+  require(!(lo > hi), "colour range min " + std::to_string(lo) + " is above max " + std::to_string(hi));
+}
+
 ColorField resolve_field(const Scene& scene, const std::string& requested, const ImageOptions& options) {
   const auto& data = scene.points;
   const std::size_t n = data.positions.size();
@@ -174,6 +196,7 @@ ColorField resolve_field(const Scene& scene, const std::string& requested, const
   if (magnitude) label += " magnitude";
   f.label = with_units(scene, name, label);
   finite_range(f.values, f.min, f.max);
+  if (f.kind == FieldKind::scalar) apply_range(f.values, options, f.min, f.max);
   f.colors.resize(n);
 
   if (f.kind == FieldKind::categorical) {
@@ -185,7 +208,7 @@ ColorField resolve_field(const Scene& scene, const std::string& requested, const
   }
   double span = f.max - f.min;
   for (std::size_t i = 0; i < n; ++i)
-    f.colors[i] = scalar_color(span > 0 ? (f.values[i] - f.min) / span : 0.5);
+    f.colors[i] = scalar_color(span > 0 ? std::clamp((f.values[i] - f.min) / span, 0.0, 1.0) : 0.5);
   if (f.kind == FieldKind::isolines && span > 0) {
     require(options.isolines >= 1 && options.isolines <= 1000, "isolines must be in [1, 1000]");
     // A point lies on an isoline when its value is within 6 % of the line spacing of one of the levels.

@@ -2,6 +2,7 @@
 // What the renderer draws: plain data (core/io PointData and a few lists), never stage objects, so
 // ps_render depends only on ps_common and ps_io. Lua providers (scripting/scene_source.h) turn a Cloud,
 // a Param or a Shell into a Scene; C++ callers and tests fill one directly.
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -69,6 +70,11 @@ struct ImageOptions {
   std::string title;            // "" → scene.title
   double checker_size = 0;      // side of a checkerboard square in θ units; 0 → 1/16 of the θ1 extent
   int isolines = 16;            // theta1/theta2 fields: number of isolines over the range
+  // Colour range of a scalar field: [range_min, range_max] when given (NaN → the data's), else the data's
+  // range with `clip` percent of the points allowed beyond each end (a point load's stress spike would
+  // otherwise paint the whole surface in the lowest colour). Values outside get the end colours.
+  double range_min = std::numeric_limits<double>::quiet_NaN(), range_max = std::numeric_limits<double>::quiet_NaN();
+  double clip = 0;
   Vec3 background{1, 1, 1};
   bool antialias = true;        // FXAA (smooths splat and line edges; text is anti-aliased anyway)
 };

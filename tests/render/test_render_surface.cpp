@@ -145,5 +145,43 @@ TEST(RenderSurface, LuaOptionsRejectUnknownNames) {
   EXPECT_NE(run_lua("ps.render(ps.shapes.sphere{n = 100}, {width = 10})").find("file is required"), std::string::npos);
 }
 
+// A colour range given (range) or taken from quantiles (clip): the range drawn is reported, and points
+// beyond it take the end colours, so the lowest colour covers more of the image as the range narrows.
+TEST(RenderSurface, ColourRangeAndClip) {
+  test::no_display();
+  Scene s;
+  auto sphere = pointcloud::shapes::sphere(1.0, {6000, 2});
+  s.points.positions = sphere.positions();
+  s.points.normals = sphere.normals();
+  ImageOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.color = "z";
+  o.colorbar = false;
+  RenderInfo full, ranged, clipped;
+  Image a = render_image(s, o, &full);
+  EXPECT_NEAR(full.min, -1, 0.02);
+  EXPECT_NEAR(full.max, 1, 0.02);
+  o.range_min = 0.2, o.range_max = 0.6;
+  Image b = render_image(s, o, &ranged);
+  EXPECT_DOUBLE_EQ(ranged.min, 0.2);
+  EXPECT_DOUBLE_EQ(ranged.max, 0.6);
+  o.range_min = o.range_max = NAN;
+  o.clip = 10;  // z is uniform on a sphere (Archimedes): the 10 % and 90 % quantiles are -0.8 and 0.8
+  render_image(s, o, &clipped);
+  EXPECT_NEAR(clipped.min, -0.8, 0.03);
+  EXPECT_NEAR(clipped.max, 0.8, 0.03);
+  // The lowest colour of the map (shaded: compare hues, blue dominant over red) covers more of b than a.
+  auto low = [](auto p) { return p[2] > 80 && p[2] > p[0] + 40 && !(p[0] > 240 && p[1] > 240); };
+  EXPECT_GT(test::count_pixels(b, 0, 0, 320, 240, low), 1.3 * test::count_pixels(a, 0, 0, 320, 240, low));
+  o.clip = 0;
+  o.range_min = 1, o.range_max = 0;
+  EXPECT_THROW(render_image(s, o), Error);
+  EXPECT_NE(run_lua("ps.render(ps.shapes.sphere{n = 100}, {file = 'x.png', range = {1, 0}})").find("min < max"),
+            std::string::npos);
+  EXPECT_NE(run_lua("ps.render(ps.shapes.sphere{n = 100}, {file = 'x.png', clip = 60})").find("clip must be"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace ps::render
