@@ -22,7 +22,17 @@ struct ShellObject {
   std::shared_ptr<pointcloud::Cloud> cloud;
   std::shared_ptr<const param::Parameterization> param;
   std::unique_ptr<Shell> shell;
+  // What ps.render draws as the paper's markers (Figs. 7, 11): pink balls at constrained points, a blue
+  // arrow per point force at its selection's centre, with the force at the current time.
+  std::vector<int> constrained;
+  struct ForceMarker {
+    std::vector<int> points;
+    shell::VecSchedule force;
+  };
+  std::vector<ForceMarker> forces;
 };
+
+ShellObject& shell_object(lua_State* L) { return check_object<ShellObject>(L, 1, kShell, "self (use ':' to call methods)"); }
 
 Shell& self(lua_State* L) {
   auto& obj = check_object<ShellObject>(L, 1, kShell, "self (use ':' to call methods)");
@@ -161,6 +171,8 @@ int l_fix(lua_State* L) {
     Shell& s = self(L);
     const auto sel = selection(L, 2, s, "sel");
     s.fix(sel, is_none_or_nil(L, 3) ? "xyz" : check_string(L, 3, "components"));
+    auto& marks = shell_object(L).constrained;
+    marks.insert(marks.end(), sel.begin(), sel.end());
     return 0;
   });
 }
@@ -169,7 +181,10 @@ int l_clamp(lua_State* L) {
   return guarded(L, "Shell:clamp", [&] {
     check_max_args(L, 2);
     Shell& s = self(L);
-    s.clamp(selection(L, 2, s, "sel"));
+    const auto sel = selection(L, 2, s, "sel");
+    s.clamp(sel);
+    auto& marks = shell_object(L).constrained;
+    marks.insert(marks.end(), sel.begin(), sel.end());
     return 0;
   });
 }
@@ -187,7 +202,10 @@ int l_force(lua_State* L) {
   return guarded(L, "Shell:force", [&] {
     check_max_args(L, 3);
     Shell& s = self(L);
-    s.force(selection(L, 2, s, "sel"), vec_schedule(L, 3, "force"));
+    const auto sel = selection(L, 2, s, "sel");
+    const shell::VecSchedule f = vec_schedule(L, 3, "force");
+    s.force(sel, f);
+    shell_object(L).forces.push_back({sel, f});
     return 0;
   });
 }
@@ -442,6 +460,17 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
       scene.points.add_vectors("displacement", disp);
     }
     scene.default_color = "max_principal_stress";
+    // Markers at the deformed positions; the arrows scaled by the renderer, pointing along the force.
+    for (int i : obj.constrained) scene.markers.constraints.push_back(sh.position(i));
+    for (const auto& f : obj.forces) {
+      if (f.points.empty()) continue;
+      Vec3 c = Vec3::Zero();
+      for (int i : f.points) c += sh.position(i);
+      const Vec3 v = f.force(sh.time());
+      if (!(v.norm() > 0)) continue;  // a schedule at zero draws no arrow
+      scene.markers.force_points.push_back(c / double(f.points.size()));
+      scene.markers.forces.push_back(v);
+    }
   }
   scene.title = "Shell";
   return scene;

@@ -59,5 +59,33 @@ TEST(RenderParamDomain, CheckerboardOfParameterizedTorusStaysSquare) {
   EXPECT_NEAR(m.v, expected, 0.08 * expected);
 }
 
+#ifdef POINTSHELL_TEST_SHELL
+// A shell's surface view carries the paper's markers (Fig. 7): pink balls where it is clamped, a blue arrow
+// where a force acts — taken from the script's own s:clamp and s:force calls.
+TEST(RenderShell, ConstraintAndForceMarkers) {
+  test::no_display();
+  const std::string with = test::out_dir() + "/shell_markers.png", without = test::out_dir() + "/shell_no_markers.png";
+  test::LuaRun lua = test::run_lua(R"(
+    local cloud = ps.shapes.plate{width = 1, height = 0.5, n = 1500, seed = 2}
+    local s = ps.shell(ps.parameterize(cloud), {E = 7e10, nu = 0.3, thickness = 0.002, nodes = 150})
+    local options = {file = ")" + without + R"(", width = 480, height = 360, color = "displacement"}
+    ps.render(s, options)
+    s:clamp(cloud:select(function(x) return x < -0.5 + 1e-9 end))
+    s:force(cloud:select_sphere({0.5, 0.25, 0}, 0.03), function(t) return {0, 0, -1} end)
+    s:solve_static()
+    options.file = ")" + with + R"("
+    ps.render(s, options)
+  )");
+  ASSERT_EQ(lua.error, "");
+  auto pink = [](auto p) { return p[0] > 180 && p[1] > 50 && p[1] < 150 && p[2] > 100 && p[2] < 220 && p[0] > p[2] + 20; };
+  auto blue = [](auto p) { return p[2] > 120 && p[0] < 60 && p[1] < 110 && p[2] > p[1] + 40; };
+  Image a = read_png(without), b = read_png(with);
+  const int w = 340;  // left of the colour bar, whose reds and blues would count
+  EXPECT_LT(test::count_pixels(a, 0, 0, w, 360, pink), 10) << "markers drawn before any condition";
+  EXPECT_GT(test::count_pixels(b, 0, 0, w, 360, pink), 30) << "no constraint balls";
+  EXPECT_GT(test::count_pixels(b, 0, 0, w, 360, blue), 30) << "no force arrow";
+}
+#endif
+
 }  // namespace
 }  // namespace ps::render
