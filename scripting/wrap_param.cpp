@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/param/domain_lines.h"
 #include "core/param/param_file.h"
 #include "core/param/parameterize.h"
 #include "scripting/lua_runtime.h"
@@ -201,18 +202,7 @@ render::Scene param_scene(lua_State* L, int idx, const SceneRequest& req) {
     s.points.add_vectors("position", obj.cloud->positions());
     for (const auto& patch : p.patches) s.patch_rects.push_back(patch.domain);
     for (int z : p.zeros) s.zeros.emplace_back(p.theta[std::size_t(z)].x(), p.theta[std::size_t(z)].y(), 0);
-    for (std::size_t k = 0; k < p.seams.size(); ++k) {
-      const param::Seam& seam = p.seams[k];
-      const auto& box = p.patches[std::size_t(seam.patch_a)].domain;
-      io::Polyline line;
-      line.tag = int(k);
-      const bool along_theta1 = seam.side_a >= 2;  // sides 2, 3: θ2 = const, the glued interval runs along θ1
-      const double at = seam.side_a == 0 ? box.min().x() : seam.side_a == 1 ? box.max().x()
-                       : seam.side_a == 2 ? box.min().y() : box.max().y();
-      line.points = {along_theta1 ? Vec3(seam.from, at, 0) : Vec3(at, seam.from, 0),
-                     along_theta1 ? Vec3(seam.to, at, 0) : Vec3(at, seam.to, 0)};
-      s.seams.push_back(line);
-    }
+    s.seams = param::seam_lines(p);
   } else {
     s.points = param::param_point_data(*obj.cloud, p);
   }

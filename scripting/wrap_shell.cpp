@@ -4,6 +4,8 @@
 #include <string>
 
 #include "core/io/pvd.h"
+#include "core/io/vtp.h"
+#include "core/param/domain_lines.h"
 #include "core/shell/shell.h"
 #include "scripting/lua_runtime.h"
 #include "scripting/module.h"
@@ -418,6 +420,43 @@ int l_export(lua_State* L) {
   });
 }
 
+// s:export_domain(path): the parameter domain as ParaView sees it — the simulation nodes at (θ1, θ2, 0)
+// with their patch, cell size and support half widths, and as lines (cell array line_kind) each node's
+// square support (tag = node number), the patch rectangles and the seams (lua-api.md "Shell").
+int l_export_domain(lua_State* L) {
+  return guarded(L, "Shell:export_domain", [&] {
+    check_max_args(L, 2);
+    const std::string path = check_string(L, 2, "path");
+    auto& obj = shell_object(L);
+    const Shell& sh = self(L);
+    const auto& nodes = sh.discretization().nodes;
+    io::PointData d;
+    std::vector<double> patch, size, half;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const auto& n = nodes[i];
+      d.positions.emplace_back(n.theta.x(), n.theta.y(), 0);
+      patch.push_back(n.patch);
+      size.push_back(n.cell_size);
+      half.push_back(n.half_width.x());
+      half.push_back(n.half_width.y());
+      io::Polyline support;
+      support.tag = int(i) + 1;
+      support.kind = io::line_kind::support;
+      const Vec2 lo = n.theta - n.half_width, hi = n.theta + n.half_width;
+      support.points = {Vec3(lo.x(), lo.y(), 0), Vec3(hi.x(), lo.y(), 0), Vec3(hi.x(), hi.y(), 0),
+                        Vec3(lo.x(), hi.y(), 0), Vec3(lo.x(), lo.y(), 0)};
+      d.lines.push_back(std::move(support));
+    }
+    d.add_scalar("patch", patch);
+    d.add_scalar("cell_size", size);
+    d.add("support_half_width", 2, half);
+    for (auto& line : param::patch_outlines(*obj.param)) d.lines.push_back(std::move(line));
+    for (auto& line : param::seam_lines(*obj.param)) d.lines.push_back(std::move(line));
+    io::write_vtp(path, d);
+    return 0;
+  });
+}
+
 int l_tostring(lua_State* L) {
   auto* p = test_object<ShellObject>(L, 1, kShell);
   if (p && *p && (*p)->shell)
@@ -441,6 +480,7 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
     scene.points.add_scalar("patch", patch);
     scene.points.add_vectors("position", obj.cloud->positions());
     for (const auto& pt : par.patches) scene.patch_rects.push_back(pt.domain);
+    scene.seams = param::seam_lines(par);
     for (const auto& n : sh.discretization().nodes) {
       scene.nodes.emplace_back(n.theta.x(), n.theta.y(), 0);
       scene.supports.emplace_back(n.theta - n.half_width, n.theta + n.half_width);
@@ -499,6 +539,7 @@ void open_shell(lua_State* L) {
                                      {"stress", l_stress},
                                      {"energy", l_energy},
                                      {"export", l_export},
+                                     {"export_domain", l_export_domain},
                                      {nullptr, nullptr}};
   register_type<ShellObject>(L, kShell, methods);
   luaL_getmetatable(L, kShell);

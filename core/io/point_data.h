@@ -16,9 +16,15 @@ struct Array {
   double at(std::size_t point, int c = 0) const { return values[point * std::size_t(components) + c]; }
 };
 
+// What a polyline is, written as the cell array "line_kind" when any line has one (ParaView: threshold on it).
+namespace line_kind {
+constexpr int plain = 0, support = 1, patch = 2, seam = 3, crack = 4;
+}
+
 struct Polyline {
   std::vector<Vec3> points;
-  int tag = 0;                 // what the line is: patch id of a crack, seam id, ...
+  int tag = 0;                 // which one: node number of a support, patch of a crack, seam id, ...
+  int kind = line_kind::plain;
 };
 
 struct PointData {

@@ -13,6 +13,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -69,6 +70,13 @@ void write_vtp(const std::string& path, const PointData& data) {
     for (vtkIdType i = 0; i < n; ++i) celltags->InsertNextValue(-1);
     for (vtkIdType i = 0; i < tags->GetNumberOfTuples(); ++i) celltags->InsertNextValue(tags->GetValue(i));
     poly->GetCellData()->AddArray(celltags);
+    if (std::any_of(data.lines.begin(), data.lines.end(), [](const Polyline& l) { return l.kind != line_kind::plain; })) {
+      vtkNew<vtkIntArray> kinds;
+      kinds->SetName("line_kind");
+      for (vtkIdType i = 0; i < n; ++i) kinds->InsertNextValue(-1);
+      for (const Polyline& l : data.lines) kinds->InsertNextValue(l.kind);
+      poly->GetCellData()->AddArray(kinds);
+    }
   }
   auto padded = [&](const std::vector<double>& v, int comps) {
     std::vector<double> out(v);
@@ -143,6 +151,11 @@ PointData read_vtp(const std::string& path) {
     }
   }
   if (vtkCellArray* lines = poly->GetLines()) {
+    // Cell data covers the vertices first, then the lines (as write_vtp lays them out).
+    auto cell_ints = [&](const char* name) { return vtkIntArray::SafeDownCast(poly->GetCellData()->GetArray(name)); };
+    vtkIntArray* tags = cell_ints("line_tag");
+    vtkIntArray* kinds = cell_ints("line_kind");
+    const vtkIdType first_line = poly->GetNumberOfVerts();
     auto it = vtk::TakeSmartPointer(lines->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
       vtkIdList* ids = it->GetCurrentCell();
@@ -152,6 +165,9 @@ PointData read_vtp(const std::string& path) {
         poly->GetPoint(ids->GetId(k), p.data());
         l.points.push_back(p);
       }
+      const vtkIdType cell = first_line + vtkIdType(d.lines.size());
+      if (tags && cell < tags->GetNumberOfTuples()) l.tag = tags->GetValue(cell);
+      if (kinds && cell < kinds->GetNumberOfTuples()) l.kind = kinds->GetValue(cell);
       d.lines.push_back(std::move(l));
     }
   }

@@ -20,5 +20,6 @@ add_library(ps_param STATIC
   periods.cpp
   zeros.cpp
   patches.cpp
+  domain_lines.cpp
 )
 target_link_libraries(ps_param PUBLIC ps_pointcloud ps_io pointshell_suitesparse PRIVATE pointshell_warnings)

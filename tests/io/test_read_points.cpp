@@ -41,7 +41,9 @@ TEST_P(RoundTrip, PositionsAndNormalsSurvive) {
     double tol = GetParam() == "ply" ? 1e-6 : 1e-12;  // binary PLY stores floats
     for (std::size_t i = 0; i < d.positions.size(); ++i) {
       EXPECT_NEAR((r.data.positions[i] - d.positions[i]).norm(), 0, tol);
-      if (normals) EXPECT_NEAR((r.data.normals[i] - d.normals[i]).norm(), 0, 1e-6);
+      if (normals) {
+        EXPECT_NEAR((r.data.normals[i] - d.normals[i]).norm(), 0, 1e-6);
+      }
     }
   }
 }
@@ -104,7 +106,9 @@ TEST(ReadPoints, RealModelsHaveTheirVertexCounts) {
     std::string kw;
     std::size_t nv = 0;
     in >> kw >> nv;
-    if (c.vertices) EXPECT_EQ(nv, c.vertices) << c.file;
+    if (c.vertices) {
+      EXPECT_EQ(nv, c.vertices) << c.file;
+    }
     ReadResult r = read_points(data_file(c.file));
     EXPECT_EQ(r.data.positions.size() + r.duplicates_merged, nv) << c.file;
   }

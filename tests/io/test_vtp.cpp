@@ -15,6 +15,7 @@ TEST(Vtp, ArraysAndLinesRoundTrip) {
   d.add_scalar("lambda", s);
   d.add("theta", 2, v);
   d.lines.push_back(Polyline{{Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0)}, 3});
+  d.lines.push_back(Polyline{{Vec3(0, 0, 1), Vec3(1, 0, 1)}, 7, line_kind::crack});
   std::string path = (std::filesystem::temp_directory_path() / "ps_vtp_test.vtp").string();
   write_vtp(path, d);
   PointData r = read_vtp(path);
@@ -25,9 +26,14 @@ TEST(Vtp, ArraysAndLinesRoundTrip) {
   EXPECT_EQ(th->components, 2);
   EXPECT_DOUBLE_EQ(lam->at(7), 3.5);
   EXPECT_DOUBLE_EQ(th->at(5, 1), -5.0);
-  ASSERT_EQ(r.lines.size(), 1u);
+  ASSERT_EQ(r.lines.size(), 2u);
   EXPECT_EQ(r.lines[0].points.size(), 3u);
   EXPECT_DOUBLE_EQ(r.lines[0].points[1].x(), 1.0);
+  EXPECT_EQ(r.lines[0].tag, 3);
+  EXPECT_EQ(r.lines[0].kind, line_kind::plain);
+  EXPECT_EQ(r.lines[1].tag, 7);
+  EXPECT_EQ(r.lines[1].kind, line_kind::crack);
+  EXPECT_DOUBLE_EQ(r.lines[1].points[1].z(), 1.0);
 }
 
 TEST(Vtp, SizeMismatchRejected) {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/io/vtp.h"
 #include "core/render/render.h"
 #include "lua_test_util.h"
 #include "render_test_util.h"
@@ -84,6 +85,47 @@ TEST(RenderShell, ConstraintAndForceMarkers) {
   EXPECT_LT(test::count_pixels(a, 0, 0, w, 360, pink), 10) << "markers drawn before any condition";
   EXPECT_GT(test::count_pixels(b, 0, 0, w, 360, pink), 30) << "no constraint balls";
   EXPECT_GT(test::count_pixels(b, 0, 0, w, 360, blue), 30) << "no force arrow";
+}
+// Issue 4 "Exports": s:export_domain writes the nodes at their θ and, as lines ParaView can threshold on,
+// every node's square support, the patch rectangle and the seams.
+TEST(ShellExport, DomainHasNodesSupportsAndPatches) {
+  const std::string file = test::out_dir() + "/shell_domain.vtp";
+  std::remove(file.c_str());
+  test::LuaRun lua = test::run_lua(R"(
+    local cloud = ps.shapes.plate{width = 1, height = 0.5, n = 1500, seed = 2}
+    local s = ps.shell(ps.parameterize(cloud), {E = 7e10, nu = 0.3, thickness = 0.002, nodes = 150})
+    s:export_domain(")" + file + R"(")
+    nodes = s:info().nodes
+  )", {"nodes"});
+  ASSERT_EQ(lua.error, "");
+  const auto nodes = std::size_t(lua.globals["nodes"]);
+  io::PointData d = io::read_vtp(file);
+  ASSERT_EQ(d.positions.size(), nodes);
+  const io::Array* half = d.find("support_half_width");
+  ASSERT_TRUE(half && half->components == 2);
+  std::size_t supports = 0, patches = 0;
+  for (const auto& line : d.lines) {
+    if (line.kind == io::line_kind::support) {
+      ++supports;
+      ASSERT_GE(line.tag, 1);
+      const auto i = std::size_t(line.tag - 1);
+      ASSERT_LT(i, nodes);
+      // A closed square around its node, of the half widths the array gives.
+      ASSERT_EQ(line.points.size(), 5u);
+      EXPECT_NEAR(line.points[2].x() - line.points[0].x(), 2 * half->at(i, 0), 1e-12);
+      EXPECT_NEAR(line.points[2].y() - line.points[0].y(), 2 * half->at(i, 1), 1e-12);
+      EXPECT_NEAR(0.5 * (line.points[0].x() + line.points[2].x()), d.positions[i].x(), 1e-12);
+      EXPECT_NEAR(0.5 * (line.points[0].y() + line.points[2].y()), d.positions[i].y(), 1e-12);
+    } else if (line.kind == io::line_kind::patch) {
+      ++patches;
+      for (std::size_t i = 0; i < nodes; i += 17) {  // the nodes lie in the plate's one rectangle
+        EXPECT_GE(d.positions[i].x(), line.points[0].x() - 1e-9);
+        EXPECT_LE(d.positions[i].x(), line.points[2].x() + 1e-9);
+      }
+    }
+  }
+  EXPECT_EQ(supports, nodes);
+  EXPECT_EQ(patches, 1u);
 }
 #endif
 
