@@ -53,7 +53,8 @@ local function run(E)
                       100 * u / size, 1e3 * r.seconds / r.steps, r.factorizations))
   -- Seen from the front (+z), y up, like the paper's figure.
   local camera = {position = {0.4 * size, 0.3 * size, 2.2 * size}, focal = {0, 0, 0}, up = {0, 1, 0}}
-  ps.render(s, {file = "out/bunny_fig7_" .. tag .. ".png", width = 800, height = 800, camera = camera,
+  -- clip: the point forces' stress spike at the ear rims would otherwise set the whole colour range.
+  ps.render(s, {file = "out/bunny_fig7_" .. tag .. ".png", width = 800, height = 800, camera = camera, clip = 1,
                 title = string.format("Fig. 7: E = %.0e, max principal stress", E)})
   ps.render(s, {file = "out/bunny_fig7_" .. tag .. "_displacement.png", width = 800, height = 800, camera = camera,
                 color = "displacement", title = string.format("Fig. 7: E = %.0e, displacement", E)})

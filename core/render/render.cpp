@@ -421,12 +421,14 @@ vtkSmartPointer<vtkScalarBarActor> scalar_bar(const ColorField& f, int width, in
   return bar;
 }
 
-vtkSmartPointer<vtkTextActor> title_actor(const std::string& text, int height) {
+vtkSmartPointer<vtkTextActor> title_actor(const std::string& text, int width, int height) {
   auto t = vtkSmartPointer<vtkTextActor>::New();
   t->SetInput(text.c_str());
   auto* tp = t->GetTextProperty();
   tp->SetColor(0.1, 0.1, 0.1);
-  tp->SetFontSize(std::max(12, height / 28));
+  // The image's height sets the size; a title too long for the width shrinks to fit it (0.62 em a character).
+  const int fit = int(0.95 * width / (0.62 * std::max<std::size_t>(text.size(), 1)));
+  tp->SetFontSize(std::max(8, std::min(std::max(12, height / 28), fit)));
   tp->SetFontFamilyToArial();
   tp->BoldOn();
   tp->ShadowOff();
@@ -502,7 +504,7 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
                             field.kind == FieldKind::categorical);
   if (bar) renderer->AddActor2D(scalar_bar(field, o.width, o.height));
   std::string title = o.title.empty() ? scene.title : o.title;
-  if (!title.empty()) renderer->AddActor2D(title_actor(title, o.height));
+  if (!title.empty()) renderer->AddActor2D(title_actor(title, o.width, o.height));
 
   // === Camera
   vtkCamera* cam = renderer->GetActiveCamera();
