@@ -17,13 +17,8 @@ for _, s in ipairs(shapes) do
   assert(got == s[3])
 end
 
-local data = os.getenv("POINTSHELL_TEST_DATA")
-local path = ps.args[1] or (data and data .. "/data/meshes/bunny00.off")
-if not path then
-  print("no bunny given: pass the path of bunny00.off (libcgal-demo) to open it as in Fig. 4")
-  return
-end
-local bunny = ps.load(path)
+local bunny = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/bunny.lua")()
+if not bunny then return end
 print(string.format("bunny: %d points, %d boundary loops", bunny:count(), loops(bunny)))
 assert(loops(bunny) == 0, "the bunny is closed")
 

@@ -3,13 +3,8 @@
 -- with the most uniform combination of the two boundary forms; θ1, θ2 exported for ParaView.
 --   pointshell scripts/203_bunny_parameterization.lua [bunny00.off]
 -- The genus is found, not given: the fair Morse function has the 3 boundaries as extrema and 1 saddle (χ = 2).
-local data = os.getenv("POINTSHELL_TEST_DATA")
-local path = ps.args[1] or (data and data .. "/data/meshes/bunny00.off")
-if not path then
-  print("no bunny given: pass the path of bunny00.off (libcgal-demo)")
-  return
-end
-local bunny = ps.load(path)
+local bunny = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/bunny.lua")()
+if not bunny then return end
 local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fig4.lua")(bunny)
 
 local t0, c0 = ps.clock(), os.clock()

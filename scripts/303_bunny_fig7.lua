@@ -8,15 +8,10 @@
 --   pointshell scripts/303_bunny_fig7.lua [bunny00.off]
 -- Writes out/bunny_fig7_E5e7.pvd (+ frames) and out/bunny_fig7_E1e7.pvd, and the stress images
 -- out/bunny_fig7_E5e7.png, out/bunny_fig7_E1e7.png (and *_displacement.png).
-local data = os.getenv("POINTSHELL_TEST_DATA")
-local path = ps.args[1] or (data and data .. "/data/meshes/bunny00.off")
-if not path then
-  print("no bunny given: pass the path of bunny00.off (libcgal-demo)")
-  return
-end
-local bunny = ps.load(path)
+local bunny = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/bunny.lua")()
+if not bunny then return end
 local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fig4.lua")(bunny)
-local p = ps.parameterize(opened, {genus = 0})
+local p = ps.parameterize(opened)  -- genus 0 is found (3 boundary extrema + 1 saddle)
 
 -- The three rims: the bottom one is the lowest (y is up); the other two are the ear tips.
 local loops = opened:boundaries()
