@@ -26,15 +26,7 @@ namespace {
 // neighbour graph within a geodesic distance of 1.5 × band (through the surface, not through the air).
 void keep_band_on_the_surface(const pointcloud::Cloud& cloud, const std::vector<int>& path, Cut& cut) {
   const std::size_t n = cloud.size();
-  const int k = 8;
-  const pointcloud::Neighbours& nb = cloud.neighbours(k);
-  std::vector<std::vector<std::pair<int, double>>> adj(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < k; ++a) {
-      const int j = nb.of(i)[a];
-      adj[i].emplace_back(j, nb.dist_of(i)[a]);
-      adj[std::size_t(j)].emplace_back(int(i), nb.dist_of(i)[a]);
-    }
+  const NeighbourGraph adj = neighbour_graph(cloud, 8);
   const double limit = 1.5 * cut.band;
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;

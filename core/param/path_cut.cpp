@@ -10,19 +10,24 @@
 
 namespace ps::param {
 
-std::vector<int> shortest_path(const pointcloud::Cloud& cloud, int k, const std::vector<int>& from,
-                               const std::vector<int>& to) {
+NeighbourGraph neighbour_graph(const pointcloud::Cloud& cloud, int k) {
   const std::size_t n = cloud.size();
-  require(!from.empty() && !to.empty(), "path: empty end sets");
   const pointcloud::Neighbours& nb = cloud.neighbours(k);
-  // Symmetrized adjacency (a kNN relation is not symmetric).
-  std::vector<std::vector<std::pair<int, double>>> adj(n);
+  NeighbourGraph adj(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < k; ++a) {
       const int j = nb.of(i)[a];
       adj[i].emplace_back(j, nb.dist_of(i)[a]);
       adj[std::size_t(j)].emplace_back(int(i), nb.dist_of(i)[a]);
     }
+  return adj;
+}
+
+std::vector<int> shortest_path(const pointcloud::Cloud& cloud, int k, const std::vector<int>& from,
+                               const std::vector<int>& to) {
+  const std::size_t n = cloud.size();
+  require(!from.empty() && !to.empty(), "path: empty end sets");
+  const NeighbourGraph adj = neighbour_graph(cloud, k);
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> prev(n, -1);
   std::vector<char> target(n, 0);

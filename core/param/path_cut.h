@@ -5,6 +5,7 @@
 // cut (integrate.h). A path from boundary to boundary cannot be walked around, so its band needs no care at
 // the ends (unlike a closed loop's). The side labels follow core/param/cut.h: +1 to the left of the
 // direction of travel seen from the normal.
+#include <utility>
 #include <vector>
 
 #include "core/param/cut.h"
@@ -14,6 +15,10 @@ namespace ps::param {
 
 // Shortest path (Euclidean edge lengths over the symmetrized k-neighbour graph) from any point of `from`
 // to the nearest point of `to`, as cloud indices from `from` to `to`. Throws if they are not connected.
+// The symmetrized k-nearest-neighbour graph (a kNN relation is not symmetric): adj[i] = (j, |x_i − x_j|).
+using NeighbourGraph = std::vector<std::vector<std::pair<int, double>>>;
+NeighbourGraph neighbour_graph(const pointcloud::Cloud& cloud, int k);
+
 std::vector<int> shortest_path(const pointcloud::Cloud& cloud, int k, const std::vector<int>& from,
                                const std::vector<int>& to);
 
