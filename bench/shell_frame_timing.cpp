@@ -18,7 +18,7 @@
 
 #include "core/common/log.h"
 #include "core/shell/shell.h"
-#include "tests/shell/analytic_param.h"
+#include "tests/shell/cantilever_plate.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -39,28 +39,15 @@ struct Case {
   bool reuse_tangent = false;
 };
 
-void run_case(const testing::AnalyticShape& plate, const Case& c, int nodes, bool nonlinear, int frames) {
-  std::vector<int> edge, corners;
-  for (std::size_t i = 0; i < plate.cloud->size(); ++i) {
-    const Vec3& x = plate.cloud->position(i);
-    if (x.x() < -0.5 + 1e-9) edge.push_back(int(i));
-    if ((x - Vec3(0.5, 0.25, 0)).norm() < 0.03 || (x - Vec3(0.5, -0.25, 0)).norm() < 0.03) corners.push_back(int(i));
-  }
-  ShellOptions o;
-  o.material.E = 7e10;
-  o.material.nu = 0.33;
-  o.material.thickness = 0.002;
-  o.material.density = 2700;
-  o.damping_mass = 2.0;
-  o.nonlinear = nonlinear;
+void run_case(const testing::CantileverPlate& model, const Case& c, int nodes, bool nonlinear, int frames) {
+  const testing::AnalyticShape& plate = model.shape;
+  ShellOptions o = model.options(nonlinear, nodes);
   o.kkt = c.kkt;
   o.reuse_tangent = c.reuse_tangent;
-  o.discretization.target_nodes = nodes;
   o.discretization.basis = c.basis;
   o.discretization.eta = c.eta;
   Shell s(*plate.cloud, plate.param, o);
-  s.clamp(edge);
-  s.force(corners, [](double t) { return Vec3(0, 0, -2.0 * std::min(t / 0.1, 1.0)); });
+  model.load(s);
   const ShellInfo info = s.info();
   const double dt = 0.005;
   // First frame: setup (assembler, mass, constraint reduction) and, for the linear model, the one factorization.
@@ -82,7 +69,7 @@ void run_case(const testing::AnalyticShape& plate, const Case& c, int nodes, boo
     refactors += r.refactored ? 1 : 0;
   }
   const double per = (cpu_seconds() - c1) / frames;
-  int tip = plate.cloud->nearest(Vec3(0.5, 0.25, 0));
+  const int tip = model.tip;
   std::printf("%-9s %-27s nodes %4d  dofs %5d  constraints %3d  q-points %5d  nodes/q %4.1f\n",
               nonlinear ? "nonlinear" : "linear", c.name, info.nodes, info.dofs, s.info().independent_constraints,
               info.quadrature_points, info.mean_active_nodes);
@@ -120,7 +107,7 @@ int main(int argc, char** argv) {
   const std::string only = std::getenv("PS_FRAME_CASE") ? std::getenv("PS_FRAME_CASE") : "";
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   log::set_level(std::getenv("PS_VERBOSE") ? log::Level::verbose : log::Level::quiet);
-  const testing::AnalyticShape plate = testing::plate(1.0, 0.5, 3000);
+  const testing::CantileverPlate plate(3000);
   const Case cases[] = {
       {"cubic eta 5.5 KKT (LU)", Basis::cubic, 5.5, KktSolver::lu},
       {"cubic eta 5.5 elimination", Basis::cubic, 5.5, KktSolver::elimination},

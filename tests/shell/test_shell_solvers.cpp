@@ -14,43 +14,20 @@
 #include "core/common/log.h"
 
 #include "core/shell/shell.h"
-#include "tests/shell/analytic_param.h"
+#include "tests/shell/cantilever_plate.h"
 
 using namespace ps;
 using namespace ps::shell;
 
 namespace {
 
-// The default scenario's cantilever: 1 m × 0.5 m aluminium plate, clamped along x = −0.5, 2 N pulling each
-// free corner down, ramped over 0.1 s.
-struct Cantilever {
-  ps::shell::testing::AnalyticShape shape = ps::shell::testing::plate(1.0, 0.5, 2000);
-  std::vector<int> edge, corners;
-  int tip = -1;
-  Cantilever() {
-    for (std::size_t i = 0; i < shape.cloud->size(); ++i) {
-      const Vec3& x = shape.cloud->position(i);
-      if (x.x() < -0.5 + 1e-9) edge.push_back(int(i));
-      if ((x - Vec3(0.5, 0.25, 0)).norm() < 0.03 || (x - Vec3(0.5, -0.25, 0)).norm() < 0.03) corners.push_back(int(i));
-    }
-    tip = shape.cloud->nearest(Vec3(0.5, 0.25, 0));
-  }
+// The default scenario's cantilever (tests/shell/cantilever_plate.h) on 2,000 points, with a solver choice.
+struct Cantilever : ps::shell::testing::CantileverPlate {
+  Cantilever() : CantileverPlate(2000) {}
   ShellOptions options(bool nonlinear, KktSolver kkt, int nodes = 300) const {
-    ShellOptions o;
-    o.material.E = 7e10;
-    o.material.nu = 0.33;
-    o.material.thickness = 0.002;
-    o.material.density = 2700;
-    o.damping_mass = 2.0;
-    o.nonlinear = nonlinear;
+    ShellOptions o = CantileverPlate::options(nonlinear, nodes);
     o.kkt = kkt;
-    o.discretization.target_nodes = nodes;
-    o.discretization.basis = Basis::cubic;
     return o;
-  }
-  void load(Shell& s) const {
-    s.clamp(edge);
-    s.force(corners, [](double t) { return Vec3(0, 0, -2.0 * std::min(t / 0.1, 1.0)); });
   }
 };
 
