@@ -139,6 +139,29 @@ MlsStatus mls_shape_fixed(const MlsOptions& options, const Vec2& theta, const st
     if (a.w * b.w <= 0) continue;
     const double s1 = (d.x() < 0 ? -1.0 : 1.0) / c.half_width.x();
     const double s2 = (d.y() < 0 ? -1.0 : 1.0) / c.half_width.y();
+    if (c.occluded) {
+      // r_i = |d_i|/h_i + t(θ): ∇r_i = Qᵀ(s_i e_i) + ∇t, ∇∇r_i = ∇∇t (|d_i| is linear off the axes).
+      const double t = c.occlusion;
+      if (r1 + t >= 1 || r2 + t >= 1) continue;
+      const WeightValue ao = spline_weight(options.weight, r1 + t);
+      const WeightValue bo = spline_weight(options.weight, r2 + t);
+      if (ao.w * bo.w <= 0) continue;
+      const Vec2 q1 = c.to_node.transpose() * Vec2(s1, 0) + c.occlusion_grad;
+      const Vec2 q2 = c.to_node.transpose() * Vec2(0, s2) + c.occlusion_grad;
+      const Vec2 g = ao.dw * bo.w * q1 + ao.w * bo.dw * q2;
+      const Eigen::Matrix2d H = ao.ddw * bo.w * q1 * q1.transpose() + ao.dw * bo.dw * (q1 * q2.transpose() + q2 * q1.transpose()) +
+                                ao.w * bo.ddw * q2 * q2.transpose() + (ao.dw * bo.w + ao.w * bo.dw) * c.occlusion_hess;
+      s.w[n] = ao.w * bo.w;
+      s.w1[n] = g.x();
+      s.w2[n] = g.y();
+      s.w11[n] = H(0, 0);
+      s.w12[n] = 0.5 * (H(0, 1) + H(1, 0));
+      s.w22[n] = H(1, 1);
+      s.index.push_back(k);
+      scale += std::max(c.half_width.x(), c.half_width.y());
+      ++n;
+      continue;
+    }
     double g1 = a.dw * s1 * b.w, g2 = a.w * b.dw * s2;
     double h11 = a.ddw * s1 * s1 * b.w, h22 = a.w * b.ddw * s2 * s2, h12 = a.dw * s1 * b.dw * s2;
     if (c.mapped) {

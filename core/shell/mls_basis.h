@@ -68,6 +68,14 @@ struct SupportNode {
   Vec2 half_width = Vec2::Ones();   // of the square support, in the node's own coordinates
   Eigen::Matrix2d to_node = Eigen::Matrix2d::Identity();
   bool mapped = false;               // false: to_node is the identity (the common case, faster)
+  // Crack transparency (paper §4.3, Organ et al. 1996: d_I = s₀ + ρ_I (s_c/s̄_c)^γ): both normalized
+  // distances r1, r2 of the tensor-product weight grow by `occlusion` (≥ 1: invisible), a function of the
+  // evaluation point with θ-gradient and Hessian (evaluation coordinates). Set by a Visibility
+  // (discretization.h); zero everywhere without cracks.
+  bool occluded = false;
+  double occlusion = 0;
+  Vec2 occlusion_grad = Vec2::Zero();
+  Eigen::Matrix2d occlusion_hess = Eigen::Matrix2d::Zero();
 };
 
 struct MlsOptions {
