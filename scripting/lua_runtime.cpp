@@ -72,9 +72,8 @@ bool check_boolean(lua_State* L, int idx, const char* what) {
 
 namespace {
 template <int N>
-Eigen::Matrix<double, N, 1> check_vec(lua_State* L, int idx, const char* what) {
+Eigen::Matrix<double, N, 1> check_vec(lua_State* L, int idx, const char* what, const char* form) {
   idx = lua_absindex(L, idx);
-  const char* form = N == 3 ? "{x, y, z}" : "{u, v}";
   if (lua_type(L, idx) != LUA_TTABLE)
     throw ArgError(std::string(what) + " must be a table " + form + " (got " + type_of(L, idx) + ")");
   if (lua_rawlen(L, idx) != std::size_t(N))
@@ -93,8 +92,8 @@ Eigen::Matrix<double, N, 1> check_vec(lua_State* L, int idx, const char* what) {
 }
 }  // namespace
 
-Vec3 check_vec3(lua_State* L, int idx, const char* what) { return check_vec<3>(L, idx, what); }
-Vec2 check_vec2(lua_State* L, int idx, const char* what) { return check_vec<2>(L, idx, what); }
+Vec3 check_vec3(lua_State* L, int idx, const char* what) { return check_vec<3>(L, idx, what, "{x, y, z}"); }
+Vec2 check_vec2(lua_State* L, int idx, const char* what, const char* form) { return check_vec<2>(L, idx, what, form); }
 
 int check_index(lua_State* L, int idx, std::size_t count, const char* what) {
   long long i = check_integer(L, idx, what);

@@ -34,7 +34,7 @@ long long check_integer(lua_State* L, int idx, const char* what);
 std::string check_string(lua_State* L, int idx, const char* what);
 bool check_boolean(lua_State* L, int idx, const char* what);
 Vec3 check_vec3(lua_State* L, int idx, const char* what);
-Vec2 check_vec2(lua_State* L, int idx, const char* what);
+Vec2 check_vec2(lua_State* L, int idx, const char* what, const char* form = "{u, v}");  // form names the entries in errors
 // A Lua array of 1-based indices into a set of `count` items, returned 0-based.
 std::vector<int> check_index_list(lua_State* L, int idx, std::size_t count, const char* what);
 // 1-based index in [1, count], returned 0-based.

@@ -72,7 +72,7 @@ int l_render(lua_State* L) {
     o.background = opt.vec3("background", o.background);
     o.antialias = opt.boolean("antialias", o.antialias);
     if (opt.push("range") != LUA_TNIL) {
-      Vec2 r = check_vec2(L, -1, "option range");
+      Vec2 r = check_vec2(L, -1, "option range", "{min, max}");
       lua_pop(L, 1);
       if (!(r.x() < r.y())) throw ArgError("option range must be {min, max} with min < max");
       o.range_min = r.x(), o.range_max = r.y();

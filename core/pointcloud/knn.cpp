@@ -112,6 +112,61 @@ Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k) {
   return nb;
 }
 
+RadiusNeighbours compute_radius_neighbours(const KdTree& tree, const Points& points, double r) {
+  require(r > 0, "neighbour radius must be positive");
+  const std::size_t n = points.size();
+  // As compute_neighbours: queries in the tree's point order when it holds these points, split over the
+  // cores for large clouds. Each thread keeps its rows in a private buffer; the rows are then laid out
+  // in point order, so the result does not depend on the thread count.
+  const auto& order = tree.impl_->tree.vAcc;
+  const bool tree_order = order.size() == n;
+  const unsigned threads = n < 20000 ? 1u : std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  struct Rows {
+    std::vector<std::size_t> point, offset;  // which point, where its row starts in index/dist
+    std::vector<int> index;
+    std::vector<double> dist;
+  };
+  std::vector<Rows> rows(threads);
+  std::vector<std::size_t> count(n, 0);
+  Progress progress("radius neighbours", n);
+  auto query = [&](unsigned t, std::size_t from, std::size_t to) {
+    Rows& out = rows[t];
+    std::vector<std::pair<std::size_t, double>> matches;
+    nanoflann::SearchParams params;
+    params.sorted = true;
+    for (std::size_t q = from; q < to; ++q) {
+      if (t == 0 && ((q - from) & 4095) == 0) progress.update((q - from) * threads);
+      const std::size_t i = tree_order ? std::size_t(order[q]) : q;
+      matches.clear();
+      tree.impl_->tree.radiusSearch(points[i].data(), r * r, matches, params);
+      out.point.push_back(i);
+      out.offset.push_back(out.index.size());
+      for (const auto& [j, d2] : matches) {
+        if (j == i) continue;
+        out.index.push_back(int(j));
+        out.dist.push_back(std::sqrt(d2));
+      }
+      count[i] = out.index.size() - out.offset.back();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(query, t, n * t / threads, n * (t + 1) / threads);
+  query(0, 0, n / threads);
+  for (auto& th : pool) th.join();
+  RadiusNeighbours nb;
+  nb.start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) nb.start[i + 1] = nb.start[i] + count[i];
+  nb.index.resize(nb.start[n]);
+  nb.dist.resize(nb.start[n]);
+  for (const Rows& part : rows)
+    for (std::size_t k = 0; k < part.point.size(); ++k) {
+      const std::size_t i = part.point[k], from = part.offset[k];
+      std::copy_n(part.index.begin() + std::ptrdiff_t(from), count[i], nb.index.begin() + std::ptrdiff_t(nb.start[i]));
+      std::copy_n(part.dist.begin() + std::ptrdiff_t(from), count[i], nb.dist.begin() + std::ptrdiff_t(nb.start[i]));
+    }
+  return nb;
+}
+
 Neighbours truncate_neighbours(const Neighbours& wider, int k) {
   require(k >= 1 && k <= wider.k, "truncate_neighbours: k = " + std::to_string(k) + " is not in [1, " +
                                       std::to_string(wider.k) + "]");

@@ -25,6 +25,7 @@ class KdTree {
 
  private:
   friend Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k);
+  friend struct RadiusNeighbours compute_radius_neighbours(const KdTree& tree, const Points& points, double r);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -42,5 +43,15 @@ struct Neighbours {
 Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k);
 // The first k columns of a wider table (same points): the k nearest are the first k of the k' nearest.
 Neighbours truncate_neighbours(const Neighbours& wider, int k);
+
+// Every point within distance r of each cloud point, itself excluded, nearest first, in compressed rows:
+// row i is index[start[i] .. start[i + 1]). Same rows as KdTree::radius, computed over the cores.
+struct RadiusNeighbours {
+  std::vector<std::size_t> start;  // size() + 1
+  std::vector<int> index;
+  std::vector<double> dist;        // Euclidean distances, same layout
+};
+
+RadiusNeighbours compute_radius_neighbours(const KdTree& tree, const Points& points, double r);
 
 }  // namespace ps::pointcloud

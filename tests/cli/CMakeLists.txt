@@ -51,6 +51,10 @@ pointshell_cli_test(save_keeps_old_file EXIT 1 STDERR "cannot save points as 'st
 pointshell_cli_test(api_documented EXIT 0 STDOUT "bound functions are documented" ARGS ${S}/api_documented.lua)
 set_property(TEST cli.api_documented APPEND PROPERTY ENVIRONMENT "POINTSHELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 
+if(TARGET ps_render)
+  pointshell_cli_test(bad_render_range EXIT 1 STDERR "option range must have 2 numbers \\{min, max\\}" ARGS ${S}/bad_input.lua render_range)
+endif()
+
 # A 100-frame run writes a .pvd series that loads back (needs the shell stage).
 if(TARGET ps_shell)
   pointshell_cli_test(run_series EXIT 0 STDOUT "series: 101 frames" ARGS ${S}/run_series.lua)

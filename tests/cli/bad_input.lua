@@ -59,6 +59,9 @@ function cases.save_intact()
   print("old file intact")
   c:save(dir .. "/keep.stl")
 end
+function cases.render_range()
+  ps.render(ps.shapes.sphere{n = 200}, {file = dir .. "/range.png", color = "z", range = {1}})
+end
 
 local f = cases[case]
 if not f then error("unknown case " .. tostring(case)) end
