@@ -6,11 +6,13 @@
 #include "core/io/pvd.h"
 #include "core/io/vtp.h"
 #include "core/param/domain_lines.h"
+#include "core/shell/checkpoint.h"
 #include "core/shell/shell.h"
 #include "scripting/lua_runtime.h"
 #include "scripting/module.h"
 #include "scripting/param_object.h"
 #include "scripting/scene_source.h"
+#include "scripting/shell_object.h"
 
 namespace ps::lua {
 
@@ -19,20 +21,6 @@ namespace {
 using shell::Shell;
 constexpr const char* kShell = "Shell";
 constexpr const char* kSelection = "Selection";
-
-struct ShellObject {
-  std::shared_ptr<pointcloud::Cloud> cloud;
-  std::shared_ptr<const param::Parameterization> param;
-  std::unique_ptr<Shell> shell;
-  // What ps.render draws as the paper's markers (Figs. 7, 11): pink balls at constrained points, a blue
-  // arrow per point force at its selection's centre, with the force at the current time.
-  std::vector<int> constrained;
-  struct ForceMarker {
-    std::vector<int> points;
-    shell::VecSchedule force;
-  };
-  std::vector<ForceMarker> forces;
-};
 
 ShellObject& shell_object(lua_State* L) { return check_object<ShellObject>(L, 1, kShell, "self (use ':' to call methods)"); }
 
@@ -106,13 +94,54 @@ shell::ScalarSchedule scalar_schedule(lua_State* L, int idx, const char* what) {
 
 void push_vec3_field(lua_State* L, const char* name, const Vec3& v) { set_field_vec3(L, name, v); }
 
+// refine = {{point = i | points = sel, levels = 3, rings = 3}, ...}: local refinement at cloud points.
+std::vector<shell::Refinement> refinements(lua_State* L, int idx, std::size_t count) {
+  if (lua_type(L, idx) != LUA_TTABLE) throw ArgError("option 'refine' must be a list of {point =, levels =, rings =}");
+  std::vector<shell::Refinement> out;
+  const lua_Integer n = luaL_len(L, idx);
+  if (n == 0) throw ArgError("option 'refine' is an empty list");
+  for (lua_Integer k = 1; k <= n; ++k) {
+    lua_rawgeti(L, idx, k);
+    const std::string name = "refine[" + std::to_string(k) + "]";
+    if (lua_type(L, -1) != LUA_TTABLE) throw ArgError(name + " must be a table {point =, levels =, rings =}");
+    Options e(L, lua_gettop(L), {"point", "points", "levels", "rings"});
+    shell::Refinement r;
+    r.levels = int(e.integer("levels", r.levels));
+    r.rings = e.number("rings", r.rings);
+    if (r.levels < 0 || r.levels > 10) throw ArgError(name + ".levels must be in 0..10");
+    if (!(r.rings > 0)) throw ArgError(name + ".rings must be positive");
+    std::vector<int> points;
+    if (e.has("point") == e.has("points")) throw ArgError(name + " needs exactly one of point = i or points = selection");
+    if (e.has("point")) {
+      e.push("point");
+      points.push_back(check_index(L, lua_gettop(L), count, (name + ".point").c_str()));
+    } else {
+      e.push("points");
+      const int top = lua_gettop(L);
+      if (auto* sel = test_object<std::vector<int>>(L, top, kSelection)) {
+        if (!*sel) throw ArgError(name + ".points is not a valid Selection");
+        points = **sel;
+      } else {
+        points = check_index_list(L, top, count, (name + ".points").c_str());
+      }
+      if (points.empty()) throw ArgError(name + ".points is empty");
+    }
+    lua_pop(L, 2);
+    for (int p : points) {
+      r.point = p;
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
 int l_shell(lua_State* L) {
   return guarded(L, "ps.shell", [&] {
     check_max_args(L, 2);
     auto& p = check_object<ParamObject>(L, 1, kParamType, "p");
     Options opt(L, 2, {"E", "nu", "thickness", "density", "nodes", "spacing", "basis", "eta", "quadrature",
                        "nonlinear", "damping", "constraints", "penalty", "lumped_mass", "constraint_spacing",
-                       "weak_constraints", "reuse_tangent"});
+                       "weak_constraints", "reuse_tangent", "refine"});
     shell::ShellOptions o;
     o.material.E = opt.number("E", o.material.E);
     o.material.nu = opt.number("nu", o.material.nu);
@@ -137,6 +166,8 @@ int l_shell(lua_State* L) {
     } else if (lua_type(L, -1) != LUA_TNIL) {
       throw ArgError("option 'damping' must be a table {mass =, stiffness =}");
     }
+    lua_pop(L, 1);
+    if (opt.push("refine") != LUA_TNIL) o.discretization.refine = refinements(L, lua_gettop(L), p.cloud->size());
     lua_pop(L, 1);
     require(o.discretization.target_nodes > 0, "nodes must be positive");
     auto obj = std::make_shared<ShellObject>();
@@ -163,6 +194,12 @@ int l_info(lua_State* L) {
     set_field(L, "basis", shell::to_string(s.options().discretization.basis));
     set_field(L, "eta", s.discretization().eta);
     set_field(L, "seconds", i.discretization_seconds);
+    // What a resumed run needs (ps.restore): the step count, the last step's dt and integrator, and the
+    // loads given as functions that a restored shell still waits for.
+    set_field(L, "step", double(s.state().step));
+    set_field(L, "dt", s.last_dt());
+    set_field(L, "integrator", s.last_integrator() == shell::Integrator::newmark ? "newmark" : "backward_euler");
+    set_field(L, "pending", double(s.pending().size()));
     return 1;
   });
 }
@@ -206,7 +243,9 @@ int l_force(lua_State* L) {
     Shell& s = self(L);
     const auto sel = selection(L, 2, s, "sel");
     const shell::VecSchedule f = vec_schedule(L, 3, "force");
-    s.force(sel, f);
+    // A constant is given as such: a checkpoint stores it (a function must be given again after ps.restore).
+    if (lua_type(L, 3) == LUA_TFUNCTION) s.force(sel, f);
+    else s.force(sel, f(0));
     shell_object(L).forces.push_back({sel, f});
     return 0;
   });
@@ -215,7 +254,9 @@ int l_force(lua_State* L) {
 int l_pressure(lua_State* L) {
   return guarded(L, "Shell:pressure", [&] {
     check_max_args(L, 2);
-    self(L).pressure(scalar_schedule(L, 2, "p"));
+    const shell::ScalarSchedule p = scalar_schedule(L, 2, "p");
+    if (lua_type(L, 2) == LUA_TFUNCTION) self(L).pressure(p);
+    else self(L).pressure(p(0));
     return 0;
   });
 }
@@ -223,7 +264,9 @@ int l_pressure(lua_State* L) {
 int l_surface_load(lua_State* L) {
   return guarded(L, "Shell:surface_load", [&] {
     check_max_args(L, 2);
-    self(L).surface_load(vec_schedule(L, 2, "load"));
+    const shell::VecSchedule q = vec_schedule(L, 2, "load");
+    if (lua_type(L, 2) == LUA_TFUNCTION) self(L).surface_load(q);
+    else self(L).surface_load(q(0));
     return 0;
   });
 }
@@ -231,7 +274,9 @@ int l_surface_load(lua_State* L) {
 int l_gravity(lua_State* L) {
   return guarded(L, "Shell:gravity", [&] {
     check_max_args(L, 2);
-    self(L).gravity(vec_schedule(L, 2, "g"));
+    const shell::VecSchedule g = vec_schedule(L, 2, "g");
+    if (lua_type(L, 2) == LUA_TFUNCTION) self(L).gravity(g);
+    else self(L).gravity(g(0));
     return 0;
   });
 }
@@ -240,7 +285,10 @@ int l_moment(lua_State* L) {
   return guarded(L, "Shell:moment", [&] {
     check_max_args(L, 3);
     Shell& s = self(L);
-    s.moment(selection(L, 2, s, "sel"), vec_schedule(L, 3, "moment"));
+    const auto sel = selection(L, 2, s, "sel");
+    const shell::VecSchedule m = vec_schedule(L, 3, "moment");
+    if (lua_type(L, 3) == LUA_TFUNCTION) s.moment(sel, m);
+    else s.moment(sel, m(0));
     return 0;
   });
 }
@@ -315,13 +363,24 @@ int l_run(lua_State* L) {
   return guarded(L, "Shell:run", [&] {
     check_max_args(L, 2);
     Shell& s = self(L);
-    Options opt(L, 2, {"dt", "steps", "integrator", "on_frame", "series", "every"});
+    Options opt(L, 2, {"dt", "steps", "integrator", "on_frame", "series", "every", "checkpoint"});
     shell::RunOptions o;
     o.dt = opt.number("dt", o.dt);
     o.steps = int(opt.integer("steps", o.steps));
     o.integrator = shell::parse_integrator(opt.choice("integrator", "backward_euler", {"backward_euler", "newmark"}));
     if (!(o.dt > 0)) throw ArgError("dt must be positive");
     if (o.steps < 0) throw ArgError("steps must be non-negative");
+    // checkpoint = {path = "run.ckpt", every = 100}: a checkpoint every `every` steps (atomically rewritten).
+    if (opt.push("checkpoint") == LUA_TTABLE) {
+      Options c(L, lua_gettop(L), {"path", "every"});
+      if (!c.has("path")) throw ArgError("option checkpoint needs path =");
+      o.checkpoint_path = c.string("path", "");
+      o.checkpoint_every = int(c.integer("every", 100));
+      if (o.checkpoint_every < 1) throw ArgError("option checkpoint.every must be at least 1");
+    } else if (lua_type(L, -1) != LUA_TNIL) {
+      throw ArgError("option 'checkpoint' must be a table {path =, every =}");
+    }
+    lua_pop(L, 1);
     std::function<bool(int, double)> cb;
     const int t = opt.push("on_frame");
     const int fidx = lua_gettop(L);
@@ -452,8 +511,44 @@ int l_export_domain(lua_State* L) {
     d.add("support_half_width", 2, half);
     for (auto& line : param::patch_outlines(*obj.param)) d.lines.push_back(std::move(line));
     for (auto& line : param::seam_lines(*obj.param)) d.lines.push_back(std::move(line));
+    if (obj.domain_lines)
+      for (auto& line : obj.domain_lines()) d.lines.push_back(std::move(line));
     io::write_vtp(path, d);
     return 0;
+  });
+}
+
+int l_checkpoint(lua_State* L) {
+  return guarded(L, "Shell:checkpoint", [&] {
+    check_max_args(L, 2);
+    self(L).checkpoint(check_string(L, 2, "path"));
+    return 0;
+  });
+}
+
+// ps.restore(path, p) -> Shell: the shell a checkpoint was taken of, on the Param p it was built on (same
+// cloud and parameterization, checked). Constant loads and every condition come back; a load given as a
+// function must be given again (same method, same selection) before the shell runs.
+int l_restore(lua_State* L) {
+  return guarded(L, "ps.restore", [&] {
+    check_max_args(L, 2);
+    const std::string path = check_string(L, 1, "path");
+    auto& p = check_object<ParamObject>(L, 2, kParamType, "p");
+    auto obj = std::make_shared<ShellObject>();
+    obj->cloud = p.cloud;
+    obj->param = p.param;
+    obj->shell = shell::restore_checkpoint(path, *p.cloud, *p.param);
+    // The render markers of the restored calls (functions add theirs when given again).
+    for (const auto& c : obj->shell->setup_calls()) {
+      if (c.kind == shell::SetupCall::Kind::fix || c.kind == shell::SetupCall::Kind::clamp)
+        obj->constrained.insert(obj->constrained.end(), c.points.begin(), c.points.end());
+      if (c.kind == shell::SetupCall::Kind::force) {
+        const Vec3 f = c.value;
+        obj->forces.push_back({c.points, [f](double) { return f; }});
+      }
+    }
+    push_object(L, obj, kShell);
+    return 1;
   });
 }
 
@@ -485,6 +580,7 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
       scene.nodes.emplace_back(n.theta.x(), n.theta.y(), 0);
       scene.supports.emplace_back(n.theta - n.half_width, n.theta + n.half_width);
     }
+    if (obj.domain_lines) scene.cracks = obj.domain_lines();
     scene.default_color = "patch";
   } else {
     const bool stress = req.color.empty() || req.color == "max_principal_stress" || req.color == "membrane" ||
@@ -540,13 +636,14 @@ void open_shell(lua_State* L) {
                                      {"energy", l_energy},
                                      {"export", l_export},
                                      {"export_domain", l_export_domain},
+                                     {"checkpoint", l_checkpoint},
                                      {nullptr, nullptr}};
   register_type<ShellObject>(L, kShell, methods);
   luaL_getmetatable(L, kShell);
   lua_pushcfunction(L, l_tostring);
   lua_setfield(L, -2, "__tostring");
   lua_pop(L, 1);
-  static const luaL_Reg fns[] = {{"shell", l_shell}, {nullptr, nullptr}};
+  static const luaL_Reg fns[] = {{"shell", l_shell}, {"restore", l_restore}, {nullptr, nullptr}};
   register_functions(L, nullptr, fns);
 }
 

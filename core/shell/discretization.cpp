@@ -144,8 +144,8 @@ std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterizatio
 // === Shape functions
 
 ShapeFunctions::ShapeFunctions(const std::vector<Node>& nodes, const param::Parameterization& param,
-                               const MlsOptions& options)
-    : nodes_(nodes), maps_(seam_maps(param)), options_(options) {
+                               const MlsOptions& options, std::shared_ptr<const Visibility> visibility)
+    : nodes_(nodes), maps_(seam_maps(param)), options_(options), visibility_(std::move(visibility)) {
   const int np = int(param.patches.size());
   domains_.resize(std::size_t(np));
   grids_.resize(std::size_t(np));
@@ -273,6 +273,7 @@ ShapeValues ShapeFunctions::evaluate(int patch, const Vec2& theta, int derivativ
   require(theta.allFinite(), "shell: shape functions at a non-finite θ");
   thread_local std::vector<SupportNode> candidates;
   collect(patch, theta, candidates);
+  if (visibility_) visibility_->apply(patch, theta, candidates);
   ShapeValues out;
   const MlsStatus st = mls_shape(options_, theta, candidates, out, derivatives);
   if (!st.ok) {
@@ -368,11 +369,12 @@ Discretization rediscretize(const pointcloud::Cloud& cloud, const param::Paramet
     log::detail("shell: the cloud leaves part of the patch rectangles empty: " + std::to_string(all - d.nodes.size()) +
                 " of " + std::to_string(all) + " leaves carry no node");
   }
+  if (options.visibility) options.visibility->adjust_nodes(d.nodes);
   MlsOptions mls;
   mls.basis = options.basis;
   mls.weight = options.weight;
   mls.min_rcond = options.min_rcond;
-  d.shape_functions = ShapeFunctions(d.nodes, param, mls);
+  d.shape_functions = ShapeFunctions(d.nodes, param, mls, options.visibility);
 
   // Quadrature points on the leaf cells, with their shape values (what assembly uses every step).
   std::vector<CellPoint> points = leaf_quadrature(d.tree, options.quadrature_order);
@@ -435,7 +437,28 @@ Discretization discretize(const pointcloud::Cloud& cloud, const param::Parameter
   q.target_nodes = options.target_nodes;
   q.max_level = options.max_level;
   q.balance = true;
-  return rediscretize(cloud, param, options, Quadtree::build(param, q));
+  Quadtree tree = Quadtree::build(param, q);
+  // Refinements at points: every level is sized from the cell the point had in the λ-driven tree (measured
+  // before any refinement, so two nearby loads refine alike).
+  std::vector<double> base;
+  for (const Refinement& r : options.refine) {
+    require(r.point >= 0 && std::size_t(r.point) < cloud.size(),
+            "shell: refine point " + std::to_string(r.point + 1) + " out of range 1.." + std::to_string(cloud.size()));
+    require(r.levels >= 0 && r.levels <= 10, "shell: refine levels must be in 0..10 (got " + std::to_string(r.levels) + ")");
+    require(r.rings > 0 && std::isfinite(r.rings), "shell: refine rings must be positive");
+    const int leaf = tree.locate(param.patch[std::size_t(r.point)], param.theta[std::size_t(r.point)]);
+    require(leaf >= 0, "shell: refine point " + std::to_string(r.point + 1) + " lies outside its patch");
+    base.push_back(tree.cell(leaf).size.maxCoeff());
+  }
+  for (std::size_t k = 0; k < options.refine.size(); ++k) {
+    const Refinement& r = options.refine[k];
+    for (int level = 1; level <= r.levels; ++level) {
+      const double size = base[k] / std::ldexp(1.0, level);
+      tree.refine_around(param.patch[std::size_t(r.point)], param.theta[std::size_t(r.point)], r.rings * size,
+                         1.01 * size);
+    }
+  }
+  return rediscretize(cloud, param, options, std::move(tree));
 }
 
 }  // namespace ps::shell

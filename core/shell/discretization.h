@@ -7,6 +7,7 @@
 // Conventions: derivatives are with respect to the parameters (θ1, θ2) of the patch the evaluation point
 // lies in; quadrature weights are dθ1 dθ2 (multiply by |ā1 × ā2|); node I's reference position is
 // reference[I]; ShapeValues::nodes index `nodes`.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,30 @@
 
 namespace ps::shell {
 
+struct Node;
+
+// Extension point for discontinuities (fracture, paper §4.3; core/fracture/transparency.h implements it):
+// which nodes an evaluation point sees. Without one the shape functions are the plain MLS ones.
+class Visibility {
+ public:
+  virtual ~Visibility() = default;
+  // Called with the nodes covering (patch, θ), before the MLS kernel: sets each candidate's occlusion
+  // (mls_basis.h SupportNode) and may drop nodes that are invisible from θ.
+  virtual void apply(int patch, const Vec2& theta, std::vector<SupportNode>& candidates) const = 0;
+  // Called once per (re)discretization after the nodes are placed: may widen supports (a point beside a
+  // crack sees nodes on its own side only, like a point at a free side).
+  virtual void adjust_nodes(std::vector<Node>& nodes) const { (void)nodes; }
+};
+
+// Local refinement at a cloud point (point loads, docs/shell.md "Pinched cylinder"): `levels` halvings of
+// the cell holding the point, level k covering `rings` of its cells around the point (Quadtree::refine_around;
+// the 2:1 balance grades the rest). Lua: ps.shell(p, {refine = {{point = i, levels = 3, rings = 3}, ...}}).
+struct Refinement {
+  int point = -1;                // cloud point index (0-based)
+  int levels = 3;
+  double rings = 3;
+};
+
 struct DiscretizationOptions {
   int target_nodes = 500;        // Lua `nodes`
   double spacing = 0;            // Lua `spacing`: node spacing on the surface; > 0 overrides target_nodes
@@ -34,6 +59,9 @@ struct DiscretizationOptions {
   // within order + 1 cells of it are widened across the side to reach it by this many cells
   // (docs/shell.md: measured covering at edges and corners).
   double boundary_margin = 1.0;
+  std::vector<Refinement> refine;   // applied by discretize() after the λ-driven tree is built
+  // Cracks (set by core/fracture; not part of a checkpoint: fracture stores its cracks itself).
+  std::shared_ptr<const Visibility> visibility;
 };
 
 // One simulation node: the centre of its quadtree leaf.
@@ -59,13 +87,15 @@ struct QuadraturePoint {
 class ShapeFunctions {
  public:
   ShapeFunctions() = default;
-  ShapeFunctions(const std::vector<Node>& nodes, const param::Parameterization& param, const MlsOptions& options);
+  ShapeFunctions(const std::vector<Node>& nodes, const param::Parameterization& param, const MlsOptions& options,
+                 std::shared_ptr<const Visibility> visibility = nullptr);
 
   // Throws ps::Error naming the point when fewer than m nodes cover it or A is singular.
   ShapeValues evaluate(int patch, const Vec2& theta, int derivatives = 2) const;
   // The nodes whose support covers (patch, θ), as seen from there (mapped through seams if needed).
   std::vector<SupportNode> covering(int patch, const Vec2& theta) const;
   const MlsOptions& options() const { return options_; }
+  const Visibility* visibility() const { return visibility_.get(); }
 
  private:
   struct Grid {              // per patch: buckets of nodes by support box (the region beyond the sides too)
@@ -87,6 +117,7 @@ class ShapeFunctions {
   std::vector<SeamMap> maps_;
   Vec2 max_half_width_ = Vec2::Zero();
   MlsOptions options_;
+  std::shared_ptr<const Visibility> visibility_;
 };
 
 struct Discretization {

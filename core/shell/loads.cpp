@@ -223,4 +223,19 @@ std::vector<double> Loads::moment_rotations(const Assembler& as, const Eigen::Ve
   return r;
 }
 
+std::vector<double> Loads::moment_branches(std::size_t k) const {
+  require(k < moments_.size(), "moment " + std::to_string(k) + " does not exist");
+  std::vector<double> b;
+  for (const auto& pt : moments_[k].points) b.push_back(pt.branch);
+  return b;
+}
+
+void Loads::set_moment_branches(std::size_t k, const std::vector<double>& branches) {
+  require(k < moments_.size(), "moment " + std::to_string(k) + " does not exist");
+  require(branches.size() == moments_[k].points.size(),
+          "moment " + std::to_string(k) + " has " + std::to_string(moments_[k].points.size()) + " points, " +
+              std::to_string(branches.size()) + " rotations given");
+  for (std::size_t i = 0; i < branches.size(); ++i) moments_[k].points[i].branch = branches[i];
+}
+
 }  // namespace ps::shell

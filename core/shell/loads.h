@@ -50,6 +50,11 @@ class Loads {
 
   // Rotation of every moment point (radians), for tests and reports.
   std::vector<double> moment_rotations(const Assembler& a, const Eigen::VectorXd& u) const;
+  // The accepted rotation of each point of moment k (k in call order), the branch the next angle is
+  // unwrapped from: a checkpoint stores it so a resumed roll-up keeps counting turns.
+  std::size_t moment_count() const { return moments_.size(); }
+  std::vector<double> moment_branches(std::size_t k) const;
+  void set_moment_branches(std::size_t k, const std::vector<double>& branches);
 
  private:
   struct PointForce {

@@ -417,4 +417,35 @@ std::vector<int> Quadtree::split(int cell) {
   return split_cells;
 }
 
+std::vector<Quadtree::LeafKey> Quadtree::leaf_keys() const {
+  std::vector<LeafKey> out;
+  for (int c : leaves()) {
+    const Cell& cell = cells_[std::size_t(c)];
+    out.push_back({cell.patch, cell.level, cell.i, cell.j});
+  }
+  return out;
+}
+
+void Quadtree::refine_to(const std::vector<LeafKey>& keys) {
+  for (const LeafKey& k : keys) {
+    const std::string name = "cell (patch " + std::to_string(k.patch) + ", level " + std::to_string(k.level) + ", " +
+                             std::to_string(k.i) + ", " + std::to_string(k.j) + ")";
+    require(k.patch >= 0 && k.patch < int(grids_.size()) && k.level >= 0 && k.level <= max_level_ && k.i >= 0 &&
+                k.j >= 0,
+            "shell: " + name + " does not belong to this quadtree");
+    const PatchGrid& g = grids_[std::size_t(k.patch)];
+    const int i0 = k.i >> k.level, j0 = k.j >> k.level;
+    require(i0 < g.nx && j0 < g.ny, "shell: " + name + " lies outside the patch's root grid");
+    int c = g.roots[std::size_t(j0 * g.nx + i0)];
+    for (int l = 1; l <= k.level; ++l) {
+      if (cells_[std::size_t(c)].leaf()) split_one(c);
+      const int di = (k.i >> (k.level - l)) & 1, dj = (k.j >> (k.level - l)) & 1;
+      c = cells_[std::size_t(c)].first_child + di + 2 * dj;
+    }
+    require(cells_[std::size_t(c)].leaf(), "shell: " + name + " is split in this quadtree (the keys are of another tree)");
+  }
+  require(leaf_count() == int(keys.size()), "shell: the quadtree has " + std::to_string(leaf_count()) +
+                                                " leaves after refining to " + std::to_string(keys.size()) + " keys");
+}
+
 }  // namespace ps::shell

@@ -61,6 +61,18 @@ class Quadtree {
   int refine_around(int patch, const Vec2& theta, double radius, double size);
   // Splits leaves until every pair of edge neighbours differs by at most one level.
   void balance();
+
+  // A leaf by its place in its patch's cell hierarchy. The leaf keys (in leaves() order), spacing() and
+  // the parameterization determine the tree: a checkpoint stores them (checkpoint.h) and restores a tree
+  // that was refined during a run by building it for spacing() and calling refine_to.
+  struct LeafKey {
+    int patch = 0, level = 0, i = 0, j = 0;
+    bool operator==(const LeafKey& o) const { return patch == o.patch && level == o.level && i == o.i && j == o.j; }
+  };
+  std::vector<LeafKey> leaf_keys() const;
+  // Splits cells (no balancing: the keys come from a balanced tree) until every key is a leaf. Throws
+  // ps::Error when a key lies outside its patch grid or is coarser than a leaf this tree already has there.
+  void refine_to(const std::vector<LeafKey>& keys);
   // Whether the tree is 2:1 balanced (for tests).
   bool balanced() const;
 

@@ -8,6 +8,7 @@
 #include "core/common/log.h"
 #include "core/common/progress.h"
 #include "core/io/vtp.h"
+#include "core/shell/checkpoint.h"
 
 namespace ps::shell {
 
@@ -29,6 +30,8 @@ Shell::Shell(Discretization discretization, const pointcloud::Cloud& cloud, cons
   require(options_.constraint_spacing >= 0, "constraint_spacing must be non-negative");
   state_.u = Eigen::VectorXd::Zero(3 * disc_.node_count());
   state_.v = Eigen::VectorXd::Zero(3 * disc_.node_count());
+  cloud_fingerprint_ = cloud.fingerprint();
+  param_key_ = parameterization_key(param);
 }
 
 const Assembler& Shell::assembler() const {
@@ -155,11 +158,14 @@ void Shell::conditions_changed() {
 }
 
 void Shell::fix(const std::vector<int>& points, const std::string& components) {
+  record([points, components](Shell& s) { s.fix(points, components); });
   constraints_.fix(condition_shapes(thin(points, "fix"), points), components);
+  note_call({SetupCall::Kind::fix, points, components});
   conditions_changed();
 }
 
 void Shell::clamp(const std::vector<int>& points) {
+  record([points](Shell& s) { s.clamp(points); });
   const std::vector<int> kept = thin(points, "clamp");
   // The edge direction at each kept point from the principal axis of the nearby selected points in θ
   // (within three node cells); a round neighbourhood (a corner, a lone point) clamps both slopes.
@@ -187,20 +193,134 @@ void Shell::clamp(const std::vector<int>& points) {
     across.push_back(n);
   }
   constraints_.clamp(condition_shapes(kept, points), disc_.reference, across);
+  note_call({SetupCall::Kind::clamp, points});
   conditions_changed();
 }
 
 void Shell::symmetry(const std::vector<int>& points, const Vec3& normal) {
+  record([points, normal](Shell& s) { s.symmetry(points, normal); });
   constraints_.symmetry(condition_shapes(thin(points, "symmetry"), points), disc_.reference, normal);
+  note_call({SetupCall::Kind::symmetry, points, "", normal});
   conditions_changed();
 }
 
-void Shell::force(const std::vector<int>& points, VecSchedule total) { loads_.force(shapes_at(points, "force"), std::move(total)); }
-void Shell::pressure(ScalarSchedule p) { loads_.pressure(std::move(p)); }
-void Shell::surface_load(VecSchedule q) { loads_.surface_load(std::move(q)); }
-void Shell::gravity(VecSchedule g) { loads_.gravity(std::move(g)); }
+void Shell::force(const std::vector<int>& points, VecSchedule total) {
+  record([points, total](Shell& s) { s.force(points, total); });
+  loads_.force(shapes_at(points, "force"), std::move(total));
+  note_call({SetupCall::Kind::force, points, "", Vec3::Zero(), true});
+}
+void Shell::pressure(ScalarSchedule p) {
+  record([p](Shell& s) { s.pressure(p); });
+  loads_.pressure(std::move(p));
+  note_call({SetupCall::Kind::pressure, {}, "", Vec3::Zero(), true});
+}
+void Shell::surface_load(VecSchedule q) {
+  record([q](Shell& s) { s.surface_load(q); });
+  loads_.surface_load(std::move(q));
+  note_call({SetupCall::Kind::surface_load, {}, "", Vec3::Zero(), true});
+}
+void Shell::gravity(VecSchedule g) {
+  record([g](Shell& s) { s.gravity(g); });
+  loads_.gravity(std::move(g));
+  note_call({SetupCall::Kind::gravity, {}, "", Vec3::Zero(), true});
+}
 void Shell::moment(const std::vector<int>& points, VecSchedule total) {
+  record([points, total](Shell& s) { s.moment(points, total); });
   loads_.moment(shapes_at(points, "moment"), disc_.reference, std::move(total));
+  note_call({SetupCall::Kind::moment, points, "", Vec3::Zero(), true});
+}
+
+// Constant loads: the same as a constant schedule, and the call's value is kept for checkpoints.
+void Shell::force(const std::vector<int>& points, const Vec3& total) {
+  force(points, VecSchedule([total](double) { return total; }));
+  mark_constant(total);
+}
+void Shell::pressure(double p) {
+  pressure(ScalarSchedule([p](double) { return p; }));
+  mark_constant(Vec3(p, 0, 0));
+}
+void Shell::surface_load(const Vec3& q) {
+  surface_load(VecSchedule([q](double) { return q; }));
+  mark_constant(q);
+}
+void Shell::gravity(const Vec3& g) {
+  gravity(VecSchedule([g](double) { return g; }));
+  mark_constant(g);
+}
+void Shell::moment(const std::vector<int>& points, const Vec3& total) {
+  moment(points, VecSchedule([total](double) { return total; }));
+  mark_constant(total);
+}
+
+std::string to_string(SetupCall::Kind kind) {
+  switch (kind) {
+    case SetupCall::Kind::fix: return "fix";
+    case SetupCall::Kind::clamp: return "clamp";
+    case SetupCall::Kind::symmetry: return "symmetry";
+    case SetupCall::Kind::force: return "force";
+    case SetupCall::Kind::pressure: return "pressure";
+    case SetupCall::Kind::surface_load: return "surface_load";
+    case SetupCall::Kind::gravity: return "gravity";
+    case SetupCall::Kind::moment: return "moment";
+  }
+  return "?";
+}
+
+void Shell::note_call(SetupCall call) {
+  if (replaying_) return;  // rebuild() applies the calls again: they are already recorded
+  if (call.scheduled)
+    for (auto it = pending_.begin(); it != pending_.end(); ++it)
+      if (it->kind == call.kind && it->points == call.points) {
+        // A restored shell's scheduled load given again: it resumes with the stored branches.
+        if (call.kind == SetupCall::Kind::moment) loads_.set_moment_branches(loads_.moment_count() - 1, it->branches);
+        pending_.erase(it);
+        break;
+      }
+  calls_.push_back(std::move(call));
+}
+
+void Shell::mark_constant(const Vec3& value) {
+  if (replaying_ || calls_.empty()) return;
+  calls_.back().scheduled = false;
+  calls_.back().value = value;
+}
+
+void Shell::require_no_pending(const char* what) const {
+  if (pending_.empty()) return;
+  std::string list;
+  for (const auto& c : pending_) {
+    if (!list.empty()) list += ", ";
+    list += "s:" + to_string(c.kind) + "(" + (c.points.empty() ? "" : std::to_string(c.points.size()) + " points, ") +
+            "function)";
+  }
+  throw Error(std::string(what) + ": this shell was restored from a checkpoint whose " + std::to_string(pending_.size()) +
+              " load(s) given as functions of time cannot be stored; give them again before running: " + list);
+}
+
+void Shell::restore_state(const DynamicState& state, double last_dt, Integrator last_integrator,
+                          std::vector<SetupCall> pending) {
+  const Eigen::Index n = 3 * disc_.node_count();
+  require(state.u.size() == n && state.v.size() == n && (state.a.size() == n || state.a.size() == 0),
+          "restore: the state has " + std::to_string(state.u.size()) + " displacement values, the shell " +
+              std::to_string(n) + " dofs");
+  state_ = state;
+  last_dt_ = last_dt;
+  last_integrator_ = last_integrator;
+  pending_ = std::move(pending);
+  dynamics_.reset();  // the mass and the kept factorization are rebuilt on the next step
+}
+
+void Shell::checkpoint(const std::string& path) {
+  save_checkpoint(path, *this);
+  last_checkpoint_ = path;
+  last_checkpoint_step_ = state_.step;
+  last_checkpoint_time_ = state_.time;
+}
+
+std::string Shell::checkpoint_hint() const {
+  if (last_checkpoint_.empty()) return "";
+  return "; the last checkpoint is " + last_checkpoint_ + " (step " + std::to_string(last_checkpoint_step_) +
+         " at t = " + std::to_string(last_checkpoint_time_) + "): ps.restore resumes from it";
 }
 
 const Constraints::Reduced& Shell::reduced() const {
@@ -232,6 +352,7 @@ Dynamics& Shell::dynamics() {
 }
 
 StaticResult Shell::solve_static(const StaticOptions& options) {
+  require_no_pending("solve_static");
   log::ScopedTimer timer("shell: solve_static", log::Level::normal);
   const Assembler& as = assembler();
   StaticResult r = shell::solve_static(as, loads_, static_solver(), state_.u, state_.time, options);
@@ -248,27 +369,77 @@ ModesResult Shell::modes(int count) {
 }
 
 StepReport Shell::step(double dt, Integrator integrator) {
-  return dynamics().step(state_, loads_, dt, integrator);
+  const StepReport r = advance(dynamics(), dt, integrator);
+  if (after_step_) after_step_(*this);
+  return r;
+}
+
+// One time step: refused while a restored shell waits for its scheduled loads; a divergence message also
+// names the last checkpoint (issue 5: "the checkpoint to resume from").
+StepReport Shell::advance(Dynamics& dyn, double dt, Integrator integrator) {
+  require_no_pending("step");
+  StepReport r;
+  try {
+    r = dyn.step(state_, loads_, dt, integrator);
+  } catch (const Error& e) {
+    const std::string hint = checkpoint_hint();
+    if (hint.empty()) throw;
+    throw Error(e.what() + hint);
+  }
+  last_dt_ = dt;
+  last_integrator_ = integrator;
+  return r;
+}
+
+void Shell::rebuild(Discretization discretization, Eigen::VectorXd u, Eigen::VectorXd v) {
+  require(discretization.cloud_points.size() == points_.size(), "shell: rebuild with a discretization of another cloud");
+  require(u.size() == 3 * discretization.node_count() && v.size() == u.size(),
+          "shell: rebuild needs 3 displacement and 3 velocity values per new node");
+  disc_ = std::move(discretization);
+  assembler_.reset();
+  constraints_ = Constraints();
+  loads_ = Loads();
+  conditions_changed();
+  replaying_ = true;
+  try {
+    for (const auto& call : history_) call(*this);
+  } catch (...) {
+    replaying_ = false;
+    throw;
+  }
+  replaying_ = false;
+  state_.u = std::move(u);
+  state_.v = std::move(v);
+  state_.a = Eigen::VectorXd();
+  state_.has_acceleration = false;
 }
 
 RunReport Shell::run(const RunOptions& o, const std::function<bool(int, double)>& on_frame) {
   require(o.dt > 0 && std::isfinite(o.dt), "run: dt must be positive");
   require(o.steps >= 0, "run: steps must be non-negative");
+  require(o.checkpoint_every >= 0, "run: checkpoint every must be non-negative");
+  require(o.checkpoint_every == 0 || !o.checkpoint_path.empty(), "run: a periodic checkpoint needs a path");
+  require_no_pending("run");
   log::ScopedTimer timer("shell: run", log::Level::normal);
   RunReport rep;
-  Dynamics& dyn = dynamics();
-  const int f0 = dyn.factorizations();
+  int factorizations = 0;
   Progress progress("time steps", std::size_t(o.steps));
   for (int k = 0; k < o.steps; ++k) {
-    const StepReport s = dyn.step(state_, loads_, o.dt, o.integrator);
+    // An after-step hook may rebuild the model (new dynamics): count factorizations per object.
+    Dynamics& dyn = dynamics();
+    const int f0 = dyn.factorizations();
+    const StepReport s = advance(dyn, o.dt, o.integrator);
+    factorizations += dyn.factorizations() - f0;
+    if (after_step_) after_step_(*this);
     rep.assembly_seconds += s.assembly_seconds;
     rep.factor_seconds += s.factor_seconds;
     rep.solve_seconds += s.solve_seconds;
     ++rep.steps;
+    if (o.checkpoint_every > 0 && rep.steps % o.checkpoint_every == 0) checkpoint(o.checkpoint_path);
     progress.update(std::size_t(k + 1));
     if (on_frame && !on_frame(k + 1, state_.time)) break;
   }
-  rep.factorizations = dyn.factorizations() - f0;
+  rep.factorizations = factorizations;
   rep.seconds = timer.seconds();
   char buf[160];
   std::snprintf(buf, sizeof buf, "%d steps, %.3g ms/step (assembly %.3g, factor %.3g, solve %.3g ms/step)", rep.steps,
@@ -290,7 +461,10 @@ Vec3 Shell::position(int point) const { return points_[std::size_t(point)] + dis
 
 PointStress Shell::stress(int point) const {
   check_point(point, "stress");
-  const ShapeValues& s = disc_.cloud_points[std::size_t(point)];
+  return stress_at(disc_.cloud_points[std::size_t(point)]);
+}
+
+PointStress Shell::stress_at(const ShapeValues& s) const {
   const ShapeDerivs d = shape_table(s);
   Eigen::Matrix3Xd X(3, s.size()), x(3, s.size());
   for (int k = 0; k < s.size(); ++k) {

@@ -60,7 +60,24 @@ struct RunOptions {
   double dt = 0.01;
   int steps = 100;
   Integrator integrator = Integrator::backward_euler;
+  // Periodic checkpoint (checkpoint.h): every `checkpoint_every` steps into checkpoint_path (0: none).
+  std::string checkpoint_path;
+  int checkpoint_every = 0;
 };
+
+// One call that set up a condition or a load, as given (cloud point indices, 0-based). A checkpoint stores
+// these and restore replays them (checkpoint.h). A load given as a function of time is `scheduled`: a
+// function cannot be stored, so a restored shell waits for the script to give it again (Shell::pending()).
+struct SetupCall {
+  enum class Kind { fix, clamp, symmetry, force, pressure, surface_load, gravity, moment };
+  Kind kind = Kind::fix;
+  std::vector<int> points;           // fix, clamp, symmetry, force, moment
+  std::string components;            // fix
+  Vec3 value = Vec3::Zero();         // symmetry normal, or the constant load (pressure: value.x())
+  bool scheduled = false;            // a load given as a schedule (no value stored)
+  std::vector<double> branches;      // moment: accepted rotation per point (filled when a checkpoint is taken)
+};
+std::string to_string(SetupCall::Kind kind);
 
 struct RunReport {
   int steps = 0;
@@ -79,18 +96,38 @@ class Shell {
   const Discretization& discretization() const { return disc_; }
   ShellInfo info() const;
   std::size_t point_count() const { return points_.size(); }
+  // Keys of the cloud and parameterization the shell was built on (checkpoint.h).
+  std::uint64_t cloud_fingerprint() const { return cloud_fingerprint_; }
+  std::uint64_t param_key() const { return param_key_; }
 
   // === Conditions (cloud point indices, 0-based)
   void fix(const std::vector<int>& points, const std::string& components = "xyz");
   void clamp(const std::vector<int>& points);
   void symmetry(const std::vector<int>& points, const Vec3& normal);
 
-  // === Loads
+  // === Loads (a schedule, or a constant: constants are stored by checkpoints, schedules are not)
   void force(const std::vector<int>& points, VecSchedule total);
   void pressure(ScalarSchedule p);
   void surface_load(VecSchedule q);
   void gravity(VecSchedule g);
   void moment(const std::vector<int>& points, VecSchedule total);
+  void force(const std::vector<int>& points, const Vec3& total);
+  void pressure(double p);
+  void surface_load(const Vec3& q);
+  void gravity(const Vec3& g);
+  void moment(const std::vector<int>& points, const Vec3& total);
+
+  // === Checkpoints (checkpoint.h): the setup calls in order, the last step's dt and integrator, and the
+  // state; a restored shell lists the scheduled loads the script must give again before it runs.
+  void checkpoint(const std::string& path);
+  const std::vector<SetupCall>& setup_calls() const { return calls_; }
+  const std::vector<SetupCall>& pending() const { return pending_; }
+  double last_dt() const { return last_dt_; }
+  Integrator last_integrator() const { return last_integrator_; }
+  // Restore: the state (sizes checked against the nodes), the last step's dt and integrator, and the
+  // scheduled loads still to be given (a later force/moment/... call with the same kind and points fills one).
+  void restore_state(const DynamicState& state, double last_dt, Integrator last_integrator,
+                     std::vector<SetupCall> pending);
 
   // === Solvers
   StaticResult solve_static(const StaticOptions& options);
@@ -110,9 +147,22 @@ class Shell {
   io::PointData point_data() const;
   void export_vtp(const std::string& path) const;
 
+  // Stress from shape values anywhere (core/fracture samples it at nodes and crack tips).
+  PointStress stress_at(const ShapeValues& s) const;
+
+  // === Extension points for later stages (fracture, paper §4.3)
+  // Called after every step (step() and run()); it may rebuild the model.
+  void set_after_step(std::function<void(Shell&)> hook) { after_step_ = std::move(hook); }
+  // Replaces the discretization during a run (node insertion near cracks, Fig. 9b): every condition and
+  // load given so far is applied again from its point selection on the new nodes, the assembler and
+  // solvers are rebuilt on next use, and the nodal state becomes (u, v) (3 per new node).
+  void rebuild(Discretization discretization, Eigen::VectorXd u, Eigen::VectorXd v);
+  const DynamicState& state() const { return state_; }
+
   const Eigen::VectorXd& nodal_displacements() const { return state_.u; }
   const Assembler& assembler() const;
   Loads& loads() { return loads_; }
+  const Loads& loads() const { return loads_; }
 
  private:
   void check_point(int p, const char* what) const;
@@ -127,8 +177,31 @@ class Shell {
   ConstrainedSolver& static_solver();
   Dynamics& dynamics();
   void conditions_changed();
+  // Setup calls for checkpoints: appends it (and, for a scheduled load matching a pending one of a restored
+  // shell, takes that one's place and its moment branches); before a solve, refuses to run while loads are pending.
+  void note_call(SetupCall call);
+  void mark_constant(const Vec3& value);   // the call just noted has this constant value
+  void require_no_pending(const char* what) const;
+  StepReport advance(Dynamics& dyn, double dt, Integrator integrator);
+  // The last checkpoint's path, step and time, named by divergence messages.
+  std::string checkpoint_hint() const;
+
+  // Remembers a condition or load call so rebuild() can apply it again to new nodes.
+  void record(std::function<void(Shell&)> call) {
+    if (!replaying_) history_.push_back(std::move(call));
+  }
 
   ShellOptions options_;
+  std::vector<SetupCall> calls_, pending_;
+  double last_dt_ = 0;
+  Integrator last_integrator_ = Integrator::backward_euler;
+  std::string last_checkpoint_;
+  std::uint64_t cloud_fingerprint_ = 0, param_key_ = 0;
+  long last_checkpoint_step_ = -1;
+  double last_checkpoint_time_ = 0;
+  std::vector<std::function<void(Shell&)>> history_;
+  bool replaying_ = false;
+  std::function<void(Shell&)> after_step_;
   Discretization disc_;
   Points points_;
   std::vector<Vec2> point_theta_;

@@ -58,4 +58,11 @@ endif()
 # A 100-frame run writes a .pvd series that loads back (needs the shell stage).
 if(TARGET ps_shell)
   pointshell_cli_test(run_series EXIT 0 STDOUT "series: 101 frames" ARGS ${S}/run_series.lua)
+  # Checkpoints: a resumed run equals the straight one; bad files and a forgotten schedule are clear errors.
+  pointshell_cli_test(checkpoint_resume EXIT 0 STDOUT "resumed exactly" ARGS ${S}/checkpoint.lua)
+  pointshell_cli_test(checkpoint_pending EXIT 1 STDERR "Shell:run: run: this shell was restored from a checkpoint whose 1 load\\(s\\) given as functions of time cannot be stored; give them again before running: s:force\\(" ARGS ${S}/checkpoint.lua pending)
+  pointshell_cli_test(checkpoint_other_cloud EXIT 1 STDERR "ps.restore: restore: ckpt/other.ckpt was written for another cloud" ARGS ${S}/checkpoint.lua other_cloud)
+  pointshell_cli_test(checkpoint_truncated EXIT 1 STDERR "ps.restore: restore: ckpt/cut.ckpt is truncated" ARGS ${S}/checkpoint.lua truncated)
+  pointshell_cli_test(checkpoint_not_checkpoint EXIT 1 STDERR "ps.restore: restore: ckpt/text.ckpt is not a pointshell checkpoint" ARGS ${S}/checkpoint.lua not_checkpoint)
+  pointshell_cli_test(refine_bad_entry EXIT 1 STDERR "ps.shell: refine\\[2\\] needs exactly one of point = i or points = selection" ARGS ${S}/checkpoint.lua bad_refine)
 endif()

@@ -1,0 +1,56 @@
+#pragma once
+// Shell checkpoints (lua-api.md: s:checkpoint(path), ps.restore(path, p): "resume a long run exactly").
+//
+// A checkpoint does not store the discretization (shape values, quadrature, reference fit: megabytes that a
+// rebuild reproduces bit for bit); it stores what determines it and the state on it:
+//   - a key of the cloud (fingerprint and point count, as param_file.h) and of the parameterization (a hash of
+//     θ and the patch of every point): restoring onto another cloud or parameterization is an error;
+//   - the ShellOptions (material, discretization, solver options);
+//   - the quadtree as its spacing h and leaf keys (patch, level, i, j): a tree refined during a run (refine
+//     options, fracture's node insertion) is rebuilt for h and refined to the same leaves;
+//   - the nodes' θ and reference positions, to check that the rebuilt discretization is the stored one;
+//   - the setup calls in order (conditions and loads with their point selections and constant values; a
+//     load given as a function of time is stored as "scheduled": the script gives it again after restoring,
+//     and the shell refuses to run until it has), with the moments' unwrapping branches;
+//   - the state: time, step count, u, v, a, whether a is consistent, and the last step's dt and integrator.
+// With the same build, restore + M steps equals M more steps of the original run to roundoff (the kept
+// factorization of a linear run is recomputed; a kept nonlinear tangent, reuse_tangent, is refactored on the
+// first resumed step, so that case agrees to the Newton tolerance only).
+//
+// File: "pointshell-checkpoint\n", u32 version, u64 body size, the body, u64 FNV-1a hash of the body, the
+// magic again. The body is a sequence of sections (u32 tag, u64 length, payload); a reader refuses an
+// unknown tag (written by a newer build) and a missing required one. Later stages add sections: fracture's
+// cracks go into a section of their own (tag kCrackSection, see /work/notes/shell-interface.md).
+// Written atomically (ps::write_atomically): a failed write never leaves a half-written file.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "core/param/parameterization.h"
+#include "core/pointcloud/cloud.h"
+
+namespace ps::shell {
+
+class Shell;
+
+constexpr std::uint32_t kCheckpointVersion = 1;
+// Section tags (four ASCII characters, little-endian).
+constexpr std::uint32_t checkpoint_tag(const char (&s)[5]) {
+  return std::uint32_t(std::uint8_t(s[0])) | std::uint32_t(std::uint8_t(s[1])) << 8 |
+         std::uint32_t(std::uint8_t(s[2])) << 16 | std::uint32_t(std::uint8_t(s[3])) << 24;
+}
+constexpr std::uint32_t kCrackSection = checkpoint_tag("CRAK");  // reserved for core/fracture
+
+// A hash of θ and the patch of every point (and the patch count): tells parameterizations of one cloud apart.
+std::uint64_t parameterization_key(const param::Parameterization& param);
+
+// Writes the shell's checkpoint (use Shell::checkpoint, which also remembers it for divergence messages).
+void save_checkpoint(const std::string& path, const Shell& shell);
+
+// Rebuilds the shell a checkpoint was taken of, on the cloud and parameterization it belongs to. Throws
+// ps::Error when the file is missing, not a checkpoint, of another version, truncated, damaged (hash), made for
+// another cloud or parameterization, or when the rebuilt nodes differ from the stored ones.
+std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcloud::Cloud& cloud,
+                                          const param::Parameterization& param);
+
+}  // namespace ps::shell

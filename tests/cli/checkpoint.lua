@@ -1,0 +1,64 @@
+-- s:checkpoint / ps.restore from a script (lua-api.md "resume a long run exactly"): with no argument a run
+-- of 20 steps equals 10 steps, a checkpoint, ps.restore and 10 steps; with an argument, one bad case (the
+-- CLI tests expect its error message and exit code 1).
+local case = ps.args[1]
+local c = ps.shapes.plate{width = 1, height = 0.5, n = 1200}
+local p = ps.parameterize(c)
+local edge = c:select(function(x) return x < -0.5 + 1e-9 end)
+local tip = c:nearest({0.5, 0.25, 0})
+local corner = c:select_sphere({0.5, 0.25, 0}, 0.04)
+local ramp = function(t) return {0, 0, -math.min(t / 0.05, 1)} end
+local function model()
+  local s = ps.shell(p, {E = 7e10, nu = 0.33, thickness = 0.002, density = 2700, nodes = 120, basis = "cubic",
+                         nonlinear = false})
+  s:clamp(edge)
+  s:force(corner, ramp)
+  s:gravity({0, 0, -9.81})
+  return s
+end
+os.execute("mkdir -p ckpt")
+
+if case == nil then
+  local s = model()
+  s:run{dt = 0.002, steps = 10, integrator = "newmark", checkpoint = {path = "ckpt/run.ckpt", every = 5}}
+  s:run{dt = 0.002, steps = 10, integrator = "newmark"}
+  local r = ps.restore("ckpt/run.ckpt", p)
+  local info = r:info()
+  assert(info.step == 10 and info.pending == 1 and info.integrator == "newmark" and info.dt == 0.002,
+         string.format("restored step %d, %d pending, %s dt %g", info.step, info.pending, info.integrator, info.dt))
+  assert(math.abs(r:time() - 0.02) < 1e-15)
+  r:force(corner, ramp)                      -- the function of time comes back from the script
+  r:run{dt = info.dt, steps = 10, integrator = info.integrator}
+  local a, b = s:displacement(tip), r:displacement(tip)
+  local diff = math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2)
+  assert(diff <= 1e-12 * math.abs(a[3]) and math.abs(a[3]) > 1e-6,
+         string.format("resumed tip %.17g, straight run %.17g", b[3], a[3]))
+  print(string.format("resumed exactly: tip uz %.9g after %d steps", b[3], r:info().step))
+elseif case == "pending" then
+  local s = model()
+  s:run{dt = 0.002, steps = 2}
+  s:checkpoint("ckpt/pending.ckpt")
+  ps.restore("ckpt/pending.ckpt", p):run{dt = 0.002, steps = 2}
+elseif case == "other_cloud" then
+  local s = model()
+  s:checkpoint("ckpt/other.ckpt")
+  local c2 = ps.shapes.plate{width = 1, height = 0.5, n = 1300}
+  ps.restore("ckpt/other.ckpt", ps.parameterize(c2))
+elseif case == "truncated" then
+  local s = model()
+  s:checkpoint("ckpt/cut.ckpt")
+  local bytes = assert(io.open("ckpt/cut.ckpt", "rb")):read("a")
+  local f = assert(io.open("ckpt/cut.ckpt", "wb"))
+  f:write(bytes:sub(1, #bytes // 3))
+  f:close()
+  ps.restore("ckpt/cut.ckpt", p)
+elseif case == "not_checkpoint" then
+  local f = assert(io.open("ckpt/text.ckpt", "w"))
+  f:write("not a checkpoint\n")
+  f:close()
+  ps.restore("ckpt/text.ckpt", p)
+elseif case == "bad_refine" then
+  ps.shell(p, {nodes = 100, refine = {{point = tip, levels = 3}, {levels = 2}}})
+else
+  error("unknown case " .. case)
+end
