@@ -13,6 +13,7 @@ add_library(ps_param STATIC
   param_file.cpp
   boundary_forms.cpp
   path_cut.cpp
+  cut.cpp
   morse.cpp
   critical_points.cpp
   homology.cpp

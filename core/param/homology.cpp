@@ -131,7 +131,8 @@ double cut_band(const pointcloud::Cloud& cloud, int k) {
   return band * 1.05;
 }
 
-Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band) {
+Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band, int k,
+              const Eigen::SparseMatrix<double>* pattern) {
   require(loop.points.size() >= 3, "cut: a loop needs at least 3 points");
   require(band > 0, "cut: band must be positive");
   const Points& P = loop.points;
@@ -167,33 +168,37 @@ Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band) {
       Vec3 left = normals[std::size_t(q)].cross(tangent);
       cut.side[std::size_t(q)] = (x - foot).dot(left) >= 0 ? 1 : -1;
     }
+  if (k > 0) mark_crossings(cloud, P, true, k, cut, pattern);
   return cut;
 }
 
 bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
   const auto& nb = cloud.neighbours(k);
+  const Points& normals = cloud.normals();
   const std::size_t n = cloud.size();
+  // Pairs on one sheet (normals within 90°) that the cut does not cross; and one pair it crosses.
   std::vector<std::vector<int>> adj(n);
+  int from = -1, to = -1;
   for (std::size_t i = 0; i < n; ++i) {
     const int* q = nb.of(i);
     for (int j = 0; j < k; ++j) {
-      if (cut.jump(int(i), q[j]) != 0) continue;
+      if (normals[i].dot(normals[std::size_t(q[j])]) <= 0) continue;
+      const int J = cut.jump(int(i), q[j]);
+      if (J == 1 && from < 0) from = int(i), to = q[j];
+      if (J != 0) continue;
       adj[i].push_back(q[j]);
       adj[std::size_t(q[j])].push_back(int(i));
     }
   }
-  int start = -1;
-  for (std::size_t i = 0; i < n && start < 0; ++i)
-    if (cut.side[i] == -1) start = int(i);
-  if (start < 0) return false;
+  if (from < 0) return false;
   std::vector<char> seen(n, 0);
   std::queue<int> queue;
-  queue.push(start);
-  seen[std::size_t(start)] = 1;
+  queue.push(from);
+  seen[std::size_t(from)] = 1;
   while (!queue.empty()) {
     int p = queue.front();
     queue.pop();
-    if (cut.side[std::size_t(p)] == 1) return true;
+    if (p == to) return true;
     for (int q : adj[std::size_t(p)])
       if (!seen[std::size_t(q)]) {
         seen[std::size_t(q)] = 1;
@@ -203,7 +208,52 @@ bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
   return false;
 }
 
+bool separates_boundaries(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
+  const auto& nb = cloud.neighbours(k);
+  const Points& normals = cloud.normals();
+  const auto& boundary = cloud.boundaries().is_boundary;
+  const std::size_t n = cloud.size();
+  int from = -1, to = -1;
+  for (std::size_t i = 0; i < n && from < 0; ++i)
+    for (int j = 0; j < k; ++j)
+      if (cut.jump(int(i), nb.of(i)[j]) == 1) {
+        from = int(i), to = nb.of(i)[j];
+        break;
+      }
+  if (from < 0) return false;
+  // The side of each end without crossing the cut: whether it holds a boundary point, and the other end.
+  auto side_has_boundary = [&](int start, int other, bool* reached) {
+    std::vector<char> seen(n, 0);
+    std::queue<int> queue;
+    queue.push(start);
+    seen[std::size_t(start)] = 1;
+    bool found = false;
+    *reached = false;
+    while (!queue.empty()) {
+      const int p = queue.front();
+      queue.pop();
+      found = found || boundary[std::size_t(p)];
+      if (p == other) *reached = true;
+      const int* q = nb.of(std::size_t(p));
+      for (int j = 0; j < k; ++j) {
+        const int r = q[j];
+        if (seen[std::size_t(r)] || normals[std::size_t(p)].dot(normals[std::size_t(r)]) <= 0 || cut.jump(p, r) != 0)
+          continue;
+        seen[std::size_t(r)] = 1;
+        queue.push(r);
+      }
+    }
+    return found;
+  };
+  bool reached = false;
+  const bool a = side_has_boundary(from, to, &reached);
+  if (reached) return false;  // not separating at all
+  const bool c = side_has_boundary(to, from, &reached);
+  return a && c;
+}
+
 int label_conflicts(const pointcloud::Cloud& cloud, const Loop& loop, const Cut& cut, int k) {
+  if (cut.by_edges) return 0;  // jumps counted per pair: strands side by side are told apart
   const auto& nb = cloud.neighbours(k);
   pointcloud::KdTree curve(loop.points);
   const double far = 2 * cloud.spacing();
@@ -227,28 +277,56 @@ int intersection_number(const Loop& loop, const Cut& cut) {
   return count;
 }
 
-Eigen::MatrixXi symplectic_basis(const Eigen::MatrixXi& I) {
+Eigen::MatrixXi symplectic_basis(const Eigen::MatrixXi& I, int radical) {
   const int n = int(I.rows());
-  require(I.cols() == n && n % 2 == 0, "symplectic basis: the intersection matrix must be square of even size");
+  require(I.cols() == n && radical >= 0 && (n - radical) % 2 == 0 && radical <= n,
+          "symplectic basis: the intersection matrix must be square, of even size once the radical is removed");
   require((I + I.transpose()).isZero(), "symplectic basis: the intersection matrix is not antisymmetric");
   auto omega = [&](const Eigen::VectorXi& a, const Eigen::VectorXi& b) { return int(a.dot(I * b)); };
-  std::vector<Eigen::VectorXi> rest;
+  std::vector<Eigen::VectorXi> rest, null;
   for (int i = 0; i < n; ++i) rest.push_back(Eigen::VectorXi::Unit(n, i));
   Eigen::MatrixXi C(n, n);
-  for (int k = 0; k < n / 2; ++k) {
+  int pairs = 0;
+  while (!rest.empty()) {
     Eigen::VectorXi a = rest.front();
     rest.erase(rest.begin());
     auto it = std::find_if(rest.begin(), rest.end(), [&](const Eigen::VectorXi& b) { return std::abs(omega(a, b)) == 1; });
-    if (it == rest.end())
-      throw Error("homology: the loops' intersection matrix is not unimodular (a loop meets no other loop "
-                  "exactly once): the loops are dependent or do not span H1");
+    if (it == rest.end()) {
+      bool isolated = std::all_of(rest.begin(), rest.end(), [&](const Eigen::VectorXi& b) { return omega(a, b) == 0; });
+      if (!isolated || int(null.size()) >= radical)
+        throw Error("homology: the loops' intersection matrix is not unimodular (a loop meets no other loop "
+                    "exactly once): the loops are dependent or do not span H1");
+      null.push_back(a);
+      continue;
+    }
     Eigen::VectorXi b = *it * omega(a, *it);
     rest.erase(it);
     for (auto& v : rest) v = v - omega(v, b) * a + omega(v, a) * b;
-    C.row(2 * k) = a.transpose();
-    C.row(2 * k + 1) = b.transpose();
+    C.row(2 * pairs) = a.transpose();
+    C.row(2 * pairs + 1) = b.transpose();
+    ++pairs;
   }
+  if (int(null.size()) != radical)
+    throw Error("homology: the loops' intersection form has a radical of dimension " + std::to_string(null.size()) +
+                " where the boundaries give " + std::to_string(radical));
+  for (std::size_t r = 0; r < null.size(); ++r) C.row(2 * pairs + int(r)) = null[r].transpose();
   return C;
+}
+
+std::vector<Points> holomorphic_basis(const HomologyBasis& hb) {
+  std::vector<Points> out;
+  const std::size_t n = hb.forms.empty() ? 0 : hb.forms[0].size();
+  for (int k = 0; k < 2 * hb.genus; ++k) {
+    Points w(n, Vec3::Zero());
+    for (int j = 0; j < int(hb.forms.size()); ++j) {
+      const int c = hb.symplectic(k, j);
+      if (c)
+        for (std::size_t p = 0; p < n; ++p) w[p] += double(c) * hb.forms[std::size_t(j)][p];
+    }
+    out.push_back(std::move(w));
+  }
+  for (const Points& w : hb.boundary_forms) out.push_back(w);
+  return out;
 }
 
 HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& laplacian,
@@ -256,13 +334,24 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
   log::ScopedTimer timer("homology basis");
   HomologyBasis hb;
   hb.morse = fair_morse_function(cloud, options.morse);
+  hb.genus = hb.morse.genus;
+  hb.boundaries = hb.morse.boundaries;
+  if (hb.genus == 0) return hb;
+  const int b = hb.boundaries;
+  if (b > 0) {
+    // The loops come from the Morse function with an interior minimum (see the header); it must find the
+    // same genus as the count with the boundaries as extrema.
+    MorseOptions inner = options.morse;
+    inner.interior_minimum = true;
+    MorseFunction mi = fair_morse_function(cloud, inner);
+    if (mi.genus != hb.genus)
+      throw Error("homology: the Morse function finds genus " + std::to_string(hb.genus) + " with the boundaries as "
+                  "extrema but genus " + std::to_string(mi.genus) + " (" + std::to_string(mi.saddle_count) +
+                  " saddles) with an interior minimum; the sampling is too irregular near the boundaries "
+                  "(try more neighbours, or resample)");
+    hb.morse = std::move(mi);
+  }
   const MorseFunction& m = hb.morse;
-  hb.genus = m.genus;
-  if (m.genus == 0) return hb;
-  if (m.boundaries > 0)
-    throw Error("homology: genus " + std::to_string(m.genus) + " with " + std::to_string(m.boundaries) +
-                " boundaries found; homology loops are computed for closed surfaces only (close the holes, "
-                "or parameterize a closed cloud)");
   for (const auto& s : m.saddles)
     if (s.index != -1)
       throw Error("homology: a degenerate saddle (index " + std::to_string(s.index) + ") at " +
@@ -349,6 +438,9 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     return loop;
   };
 
+  if (int(m.saddles.size()) != m.saddle_count)
+    throw Error("homology: " + std::to_string(m.saddle_count) + " saddles counted with multiplicity at " +
+                std::to_string(m.saddles.size()) + " points");
   // A loop whose strands run side by side closer than two band widths gives its cut conflicting labels
   // between them (one label per point cannot tell two strands apart): neighbour pairs labelled -1/+1 far
   // from the loop, i.e. a jump where there is none. Measured on the 8,000-point double torus: 39 such
@@ -360,13 +452,13 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     int conflicts = 0;
     for (const auto& s : m.saddles) {
       loops.push_back(make_loop(s, dir));
-      cuts.push_back(cut_along(cloud, loops.back(), band));
+      cuts.push_back(cut_along(cloud, loops.back(), band, options.operator_k, &laplacian.L));
       conflicts += label_conflicts(cloud, loops.back(), cuts.back(), options.morse.k);
     }
     return conflicts;
   };
   const int down = make_set(-1, hb.loops, hb.cuts);
-  if (down > 0) {
+  if (down > 0 && b == 0) {  // with boundaries the ascending curves end on them: no loops
     std::vector<Loop> loops;
     std::vector<Cut> cuts;
     try {
@@ -382,6 +474,7 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
   // === Cuts and checks.
   const int g2 = int(hb.loops.size());
   for (int i = 0; i < g2; ++i) {
+    if (b > 0 && separates_boundaries(cloud, hb.cuts[std::size_t(i)], options.morse.k)) continue;
     if (!is_non_separating(cloud, hb.cuts[std::size_t(i)], options.morse.k))
       throw Error("homology: the loop through the saddle at " +
                   where(cloud.position(std::size_t(hb.loops[std::size_t(i)].saddle))) +
@@ -389,12 +482,26 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
                   std::to_string(band) + ") may be too wide for the model's features: use fewer operator "
                   "neighbours or resample more densely");
   }
-  // === Periodic harmonic forms, one factorization for all (param-core's solver pins one point).
-  HarmonicSolver solver(laplacian, {});
+  // === Periodic harmonic forms, one factorization for all (param-core's solver pins one point; with
+  // boundaries every boundary point is fixed at 0, and the boundary forms share that factor).
+  const auto& bloops = cloud.boundaries().loops;
+  std::vector<int> fixed;
+  for (const auto& l : bloops) fixed.insert(fixed.end(), l.begin(), l.end());
+  HarmonicSolver solver(laplacian, fixed);
   for (const Cut& cut : hb.cuts) {
     Eigen::VectorXd f = solver.solve_periodic(cut);
     hb.forms.push_back(gradient.gradient(f, &cut));
     hb.functions.push_back(std::move(f));
+  }
+  for (int k = 1; k < b; ++k) {
+    Eigen::VectorXd values = Eigen::VectorXd::Zero(Eigen::Index(fixed.size()));
+    std::size_t at = 0;
+    for (int l = 0; l < b; ++l)
+      for (std::size_t q = 0; q < bloops[std::size_t(l)].size(); ++q, ++at)
+        if (l == k) values[Eigen::Index(at)] = 1;
+    Eigen::VectorXd f = solver.solve(values);
+    hb.boundary_forms.push_back(gradient.gradient(f));
+    hb.boundary_functions.push_back(std::move(f));
   }
   hb.loop_periods.resize(g2, g2);
   hb.intersection = Eigen::MatrixXi::Zero(g2, g2);
@@ -414,7 +521,7 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
                 "numbers they must be (a cut does not match its loop, or the forms are inaccurate): [" + s.str() +
                 "]; try more neighbours or resample");
   }
-  hb.symplectic = symplectic_basis(hb.intersection);
+  hb.symplectic = symplectic_basis(hb.intersection, b > 0 ? b - 1 : 0);
   timer.set_extra("genus " + std::to_string(hb.genus) + ", " + std::to_string(g2) + " loops, band " +
                   std::to_string(band));
   return hb;

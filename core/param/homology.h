@@ -56,44 +56,71 @@ struct Loop {
 
 struct HomologyBasis {
   int genus = 0;
+  int boundaries = 0;
   MorseFunction morse;
-  std::vector<Loop> loops;          // 2g loops
+  std::vector<Loop> loops;          // 2g + b − 1 loops (2g on a closed surface)
   std::vector<Cut> cuts;            // one per loop, same order
   std::vector<Points> forms;        // ω_j = ∇f_j of the periodic harmonic function across cut j
-  std::vector<Eigen::VectorXd> functions;  // f_j itself (jump 1 across cut j): circle-valued, f_j mod 1
+  std::vector<Eigen::VectorXd> functions;  // f_j itself (jump 1 across cut j, 0 on every boundary)
   Eigen::MatrixXd loop_periods;     // ∮_{γ_i} ω_j (line integrals; ≈ I_ij)
-  Eigen::MatrixXi intersection;     // γ_i · γ_j: 2g × 2g, antisymmetric, unimodular
-  Eigen::MatrixXi symplectic;       // rows: integer combinations of the loops forming a1, b1, a2, b2, ...
+  Eigen::MatrixXi intersection;     // γ_i · γ_j: antisymmetric; unimodular when closed, rank 2g with boundaries
+  // Rows: integer combinations of the loops; rows 2k, 2k+1 are a_k, b_k (k < g), the b − 1 rows after them
+  // span the radical of the intersection form (loops around boundaries).
+  Eigen::MatrixXi symplectic;
+  // With boundaries (paper §3.2): the b − 1 boundary forms ∇f_k, f_k = 1 on loop k ≥ 1 and 0 on the others.
+  std::vector<Points> boundary_forms;
+  std::vector<Eigen::VectorXd> boundary_functions;
 };
+
+// The 2g + b − 1 holomorphic basis forms of paper §3.1 (their *ω = n × ω): the 2g handle forms
+// Σ_j C_kj ω_j of the canonical rows a_1, b_1, ... of `symplectic`, then the b − 1 boundary forms.
+std::vector<Points> holomorphic_basis(const HomologyBasis& basis);
 
 // The whole chain: Morse function → saddles → descending loops → cuts → periodic harmonic forms (with the
 // given Laplacian and gradient, whose widest stencil the cut band must cover) → checks. Genus 0 gives no
 // loops. Throws ps::Error on an inconsistent saddle count (from the Morse function), on a separatrix that
-// does not reach the minimum, on a separating loop, on non-integer periods or dependent loops, and for a
-// surface with boundary and genus > 0 (not supported yet).
+// does not reach the minimum, on a null-homologous loop, on non-integer periods or dependent loops.
+//
+// With b boundaries and genus g ≥ 1 the Morse function is taken with an interior minimum and every
+// boundary as the maximum (morse.h interior_minimum): 2g + b − 1 saddles, each closing a descending loop
+// through the minimum that stays off the boundaries, a basis of H1 of the surface with boundary. The
+// periodic functions are 0 on every boundary (eq. 1: "0 on the other boundaries"). A loop around a boundary
+// separates the surface (both sides then hold a boundary; a side without one means the loop bounds and is
+// an error); its form is a combination of boundary forms. The intersection matrix has rank 2g; its radical
+// (b − 1 rows of `symplectic`) is the boundary classes.
 HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& laplacian,
                              const GradientOperator& gradient, const HomologyOptions& options = {});
 
 // The cut along a closed loop: points within `band` of the polyline get the side of the loop they lie on
-// (+1 to the left of the direction of travel seen from the outward normal, -1 to the right).
-Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band);
+// (+1 to the left of the direction of travel seen from the outward normal, -1 to the right). With k > 0
+// the jumps are the pairs' edge crossings (cut.h mark_crossings over the k nearest neighbours and the
+// operator's `pattern`), which stay right where strands of the loop come closer than two bands.
+Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band, int k = 0,
+              const Eigen::SparseMatrix<double>* pattern = nullptr);
 
 // The band half-width that covers every stencil of an operator using k nearest neighbours.
 double cut_band(const pointcloud::Cloud& cloud, int k);
 
-// Whether removing the edges of the k-neighbour graph that cross the cut leaves its two sides connected.
+// Whether removing the edges of the k-neighbour graph that cross the cut (and those joining two sheets:
+// normals more than 90° apart) leaves the two ends of a crossing pair connected.
 bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k);
 
+// Whether the cut separates the surface into two sides that both hold a boundary point (a loop around a
+// boundary: homologous to a combination of boundaries, not to zero).
+bool separates_boundaries(const pointcloud::Cloud& cloud, const Cut& cut, int k);
+
 // Neighbour pairs (k nearest) labelled -1 → +1 whose midpoint is farther than two spacings from the loop:
-// false crossings where two strands of the loop run side by side within two band widths. 0 for a good cut.
+// false crossings where two strands of the loop run side by side within two band widths. 0 for a good cut,
+// and always 0 for an edge-crossing cut.
 int label_conflicts(const pointcloud::Cloud& cloud, const Loop& loop, const Cut& cut, int k);
 
 // Algebraic number of crossings of `loop` through `cut` (from the minus to the plus side counts +1). For the
 // cut of loop γ this is -(loop · γ).
 int intersection_number(const Loop& loop, const Cut& cut);
 
-// An integer change of basis C (rows) with C I Cᵀ = diag(J, ..., J), J = [[0, 1], [-1, 0]]: rows 2k, 2k+1
-// are a_k, b_k. Throws ps::Error when I is not antisymmetric and unimodular.
-Eigen::MatrixXi symplectic_basis(const Eigen::MatrixXi& intersection);
+// An integer change of basis C (rows) with C I Cᵀ = diag(J, ..., J, 0, ..., 0), J = [[0, 1], [-1, 0]]: rows
+// 2k, 2k+1 are a_k, b_k, the last `radical` rows pair with nothing (boundary classes). Throws ps::Error when I
+// is not antisymmetric, or not unimodular on a complement of a radical of exactly that dimension.
+Eigen::MatrixXi symplectic_basis(const Eigen::MatrixXi& intersection, int radical = 0);
 
 }  // namespace ps::param

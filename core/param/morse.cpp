@@ -121,6 +121,16 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
     int b = int(std::max_element(d1.begin(), d1.end()) - d1.begin());
     m.minimum = {a};
     m.maximum = {b};
+  } else if (options.interior_minimum) {
+    std::vector<int> all;
+    for (const auto& l : loops) all.insert(all.end(), l.begin(), l.end());
+    auto d = graph_distances(cloud, options.k, all);
+    int a = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(d[i]) && d[i] > d[std::size_t(a)]) a = int(i);
+    require(std::isfinite(d[std::size_t(a)]) && d[std::size_t(a)] > 0, "Morse function: the neighbour graph has separate pieces");
+    m.minimum = {a};
+    m.maximum = all;
   } else {
     m.minimum = loops[0];
     if (loops.size() == 1) {
@@ -194,7 +204,7 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
       m.saddles.push_back(c);
     }
   }
-  m.extrema = std::max<int>(int(loops.size()), 2);
+  m.extrema = options.interior_minimum && !loops.empty() ? 1 + int(loops.size()) : std::max<int>(int(loops.size()), 2);
   m.euler = m.extrema + extra_extrema - m.saddle_count;
   std::ostringstream what;
   what << "found " << m.extrema << " extrema (the Dirichlet sets)";

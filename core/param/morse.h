@@ -8,7 +8,9 @@
 // is the minimum, the others the maxima (with one loop, the maximum is the point farthest from it along
 // the neighbour graph); then, on the surface with its b holes capped, the caps are the extrema and
 //   χ(capped) = 2 − 2g = #extrema − #saddles,   extrema = max(b, 2),
-// so an annulus has no saddle, a pair of pants (the opened bunny) one, a closed torus two.
+// so an annulus has no saddle, a pair of pants (the opened bunny) one, a closed torus two. With
+// MorseOptions::interior_minimum the minimum is an interior point and the b boundaries are the maximum:
+// extrema = 1 + b and 2g + b − 1 saddles.
 // Saddles are found by index (core/param/critical_points.h); the genus is computed from the counts and
 // an inconsistent count is an error saying what was found.
 #include <vector>
@@ -24,6 +26,12 @@ namespace ps::param {
 
 struct MorseOptions {
   int k = 12;            // neighbours of the Laplacian graph (symmetrized) and of the sign-change stencils
+  // With boundaries: false (default) — the first loop is the minimum, the others the maximum (the genus
+  // count above); true — the minimum is the interior point farthest (through the graph) from every
+  // boundary and all loops together are the maximum. Then every one of the 2g + b − 1 saddles adds a
+  // 1-handle to the sublevel disk around that point, and its two descending separatrices close into a loop
+  // through it that never touches a boundary: a basis of H1 of the surface with boundary (homology.h).
+  bool interior_minimum = false;
   int gradient_k = 16;   // neighbours of the least-squares tangent-plane gradient (param-core GradientOperator)
   IndexOptions index;    // candidate clustering and the rings that decide the index
 };

@@ -9,6 +9,46 @@
 
 namespace ps::param {
 
+std::vector<char> same_sheet_neighbours(const pointcloud::Cloud& cloud, int k) {
+  const std::size_t n = cloud.size();
+  const pointcloud::Neighbours& nb = cloud.neighbours(k);
+  const int link = std::min(k, 8);
+  const Points& x = cloud.positions();
+  const Points& nrm = cloud.normals();
+  std::vector<char> keep(n * std::size_t(k), 1);
+  std::vector<int> stamp(n, -1), stack;
+  const double one_sheet_cos = std::cos(25 * M_PI / 180), step_cos = 0.5, flat_sin = 0.5;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int* q = nb.of(i);
+    bool simple = true;
+    for (int a = 0; a < k && simple; ++a) {
+      const Vec3 e = x[std::size_t(q[a])] - x[i];
+      simple = nrm[i].dot(nrm[std::size_t(q[a])]) >= one_sheet_cos && std::abs(e.dot(nrm[i])) <= flat_sin * e.norm();
+    }
+    if (simple) continue;
+    // The k-ball of i reached through the link graph; stamp[p] == i marks the reached points.
+    const double r = nb.dist_of(i)[k - 1] * (1 + 1e-9);
+    stamp[i] = int(i);
+    stack.assign(1, int(i));
+    while (!stack.empty()) {
+      const std::size_t p = std::size_t(stack.back());
+      stack.pop_back();
+      const int* l = nb.of(p);
+      for (int b = 0; b < link; ++b) {
+        const std::size_t m = std::size_t(l[b]);
+        if (stamp[m] == int(i) || (x[m] - x[i]).norm() > r || nrm[p].dot(nrm[m]) < step_cos) continue;
+        stamp[m] = int(i);
+        stack.push_back(int(m));
+      }
+    }
+    for (int a = 0; a < k; ++a) {
+      const std::size_t j = std::size_t(q[a]);
+      keep[i * std::size_t(k) + std::size_t(a)] = stamp[j] == int(i) && nrm[i].dot(nrm[j]) > 0;
+    }
+  }
+  return keep;
+}
+
 GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int order)
     : n_(cloud.size()), k_(k), order_(order) {
   require(order == 1 || order == 2, "gradient: order must be 1 or 2");
@@ -23,6 +63,7 @@ GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int or
   const Points& x = cloud.positions();
   std::vector<Eigen::Vector2d> d(static_cast<std::size_t>(k));
   std::vector<double> w(static_cast<std::size_t>(k));
+  const std::vector<char> keep = same_sheet_neighbours(cloud, k);
   for (std::size_t i = 0; i < n_; ++i) {
     const int* ni = nb.of(i);
     const double* di = nb.dist_of(i);
@@ -34,7 +75,7 @@ GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int or
       const Vec3 e = x[std::size_t(ni[a])] - x[i];
       d[a] = Eigen::Vector2d(e.dot(f.t1), e.dot(f.t2));
       const double r = std::min(1.0, di[a] / h);
-      w[a] = std::pow(1 - r, 4) * (4 * r + 1);
+      w[a] = keep[i * std::size_t(k) + std::size_t(a)] ? std::pow(1 - r, 4) * (4 * r + 1) : 0.0;
       A += w[a] * d[a] * d[a].transpose();
     }
     // Relative conditioning of the 2×2 moment matrix: tiny when the neighbours lie on a line.

@@ -8,6 +8,7 @@
 #include "core/common/log.h"
 #include "core/common/progress.h"
 #include "core/param/laplacian.h"
+#include "core/param/operators.h"
 
 namespace ps::param {
 namespace {
@@ -78,17 +79,25 @@ Laplacian robust_laplacian(const pointcloud::Cloud& cloud, const RobustLaplacian
   {
     Progress progress("local Delaunay fans", n);
     Fan fan;
-    std::vector<Eigen::Vector2d> d(static_cast<std::size_t>(k));
+    std::vector<Eigen::Vector2d> d;
+    std::vector<int> slot;
+    // Neighbours on another sheet (a facing strand, the far wall of a thin tube) would project into the
+    // tangent plane as close neighbours and take part in the fan (operators.h same_sheet_neighbours).
+    const std::vector<char> keep = same_sheet_neighbours(cloud, k);
     for (std::size_t i = 0; i < n; ++i) {
       const int* ni = nb.of(i);
       const auto& f = frames[i];
+      d.clear();
+      slot.clear();
       for (int a = 0; a < k; ++a) {
+        if (!keep[i * std::size_t(k) + std::size_t(a)]) continue;
         const Vec3 e = x[std::size_t(ni[a])] - x[i];
-        d[std::size_t(a)] = Eigen::Vector2d(e.dot(f.t1), e.dot(f.t2));
+        d.emplace_back(e.dot(f.t1), e.dot(f.t2));
+        slot.push_back(a);
       }
       const double B = nb.dist_of(i)[k - 1];
       const std::size_t before = tri.size();
-      fan.build(d, B, [&](int a, int b) { tri.push_back({int(i), ni[a], ni[b]}); });
+      fan.build(d, B, [&](int a, int b) { tri.push_back({int(i), ni[slot[std::size_t(a)]], ni[slot[std::size_t(b)]]}); });
       if (tri.size() == before)
         throw Error("robust laplacian: point " + std::to_string(i) + " gets no triangle from its " +
                     std::to_string(k) + " neighbours (isolated or duplicated points); resample the cloud or raise k");

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/param/laplacian.h"
+#include "core/param/operators.h"
 
 namespace ps::param {
 
@@ -17,8 +18,10 @@ Laplacian umbrella_laplacian(const pointcloud::Cloud& cloud, int k) {
   // The symmetrized kNN graph (math-notes §1): an edge when either point lists the other.
   std::vector<std::pair<std::uint64_t, double>> edges;
   edges.reserve(n * std::size_t(k));
+  const std::vector<char> keep = same_sheet_neighbours(cloud, k);  // no edges between facing sheets
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < k; ++a) {
+      if (!keep[i * std::size_t(k) + std::size_t(a)]) continue;
       const std::size_t j = std::size_t(nb.of(i)[a]);
       const double d = nb.dist_of(i)[a];
       if (j == i) continue;
