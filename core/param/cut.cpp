@@ -1,5 +1,6 @@
 #include "core/param/cut.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -28,18 +29,36 @@ void mark_crossings(const pointcloud::Cloud& cloud, const Points& curve, bool cl
   const Points& x = cloud.positions();
   const Points& normals = cloud.normals();
 
-  // The traced loops pass through cloud points (the saddle, the minimum, the separatrices' start points):
-  // a pair ending exactly on the curve would be classified in its own projection plane, differently for
-  // each pair of that point (measured on the 5,000-point torus: 16 of 234 crossing pairs disagreed with
-  // the labels, and the self-periods came out -0.12 instead of 0). Each point is moved by a fixed tiny
-  // tangent offset (1e-3 spacing, a direction drawn from its index), the same for all its pairs, so a point
-  // on the curve lies on one definite side of it (simulation of simplicity).
-  const auto& frames = cloud.frames();
-  const double eps = 1e-3 * cloud.spacing();
-  auto moved = [&](std::size_t i) {
-    const double phi = 2 * M_PI * std::fmod(0.6180339887498949 * double(i), 1.0);
-    return Vec3(x[i] + eps * (std::cos(phi) * frames[i].t1 + std::sin(phi) * frames[i].t2));
-  };
+  // The traced loops pass through cloud points (the saddle, the minimum, the separatrices' start points, the
+  // graph paths that close them): a pair ending on the curve would be classified in its own projection
+  // plane, differently for each pair of that point (measured on the 5,000-point torus: 16 of 234 crossing
+  // pairs disagreed with the labels, self-periods -0.12 instead of 0). A point within δ = 0.1 spacing of
+  // the curve is therefore moved once, for all its pairs, to 2δ on the left (+) side of its nearest curve
+  // segment: a point on the curve lies on one definite side of it.
+  const double delta = 0.1 * cloud.spacing();
+  std::vector<Vec3> moved_to(n);
+  std::vector<char> is_moved(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cut.side[i]) continue;
+    double best = delta;
+    for (int v : tree.radius(x[i], delta + longest)) {
+      for (int s = -1; s <= 0; ++s) {
+        if (!closed && (v + s < 0 || std::size_t(v + s) + 1 >= m)) continue;
+        const std::size_t a0 = (std::size_t(v + s) + m) % m, a1 = (a0 + 1) % m;
+        const Vec3 t = curve[a1] - curve[a0];
+        const double l2 = t.squaredNorm();
+        if (l2 == 0) continue;
+        const double u = std::clamp((x[i] - curve[a0]).dot(t) / l2, 0.0, 1.0);
+        const Vec3 foot = curve[a0] + u * t;
+        const double d = (x[i] - foot).norm();
+        if (d >= best) continue;
+        best = d;
+        moved_to[i] = foot + 2 * delta * normals[i].cross(t).normalized();
+        is_moved[i] = 1;
+      }
+    }
+  }
+  auto moved = [&](std::size_t i) { return is_moved[i] ? moved_to[i] : x[i]; };
   // Signed crossings of the segment a → b with the polyline.
   auto crossings = [&](std::size_t i, std::size_t j) {
     if (normals[i].dot(normals[j]) <= 0) return 0;

@@ -1,6 +1,7 @@
 #include "core/param/homology.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <queue>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/param/harmonic.h"
+#include "core/param/path_cut.h"
 #include "core/param/periods.h"
 #include "core/pointcloud/cloud.h"
 #include "core/pointcloud/knn.h"
@@ -108,17 +110,31 @@ std::vector<int> descending_starts(const pointcloud::Cloud& cloud, const std::ve
   return starts;
 }
 
-// Flags the cloud points within r of the given positions.
-void flag_near(const pointcloud::Cloud& cloud, const Points& pts, double r, std::vector<char>& flags) {
-  for (const Vec3& p : pts)
-    for (int q : cloud.tree().radius(p, r)) flags[std::size_t(q)] = 1;
-}
-
-// Appends MLS-projected points between a and b (exclusive) at most `step` apart.
-void bridge(const pointcloud::MlsProjector& mls, const Vec3 a, const Vec3 b, double step, Points& out) {
+// Appends MLS-projected points between a and b (exclusive) at most `step` apart. A gap of more than a few
+// steps (a separatrix stopping short of the minimum's ball) is bridged along the surface: a straight chord between two points a few spacings apart on a thin tube (knot1.off) runs
+// through the air, and its projected points alternate between the walls (measured: segments of 6 spacings
+// and a cut with an open end, periods 0.47 instead of integers). The bridge then follows the shortest path
+// of the 8-neighbour graph, each of its points projected.
+void bridge(const pointcloud::Cloud& cloud, const pointcloud::MlsProjector& mls, const Vec3 a, const Vec3 b,
+            double step, Points& out) {
   // a and b by value: they may refer into `out`, which grows here.
-  int pieces = int(std::ceil((b - a).norm() / step));
-  for (int i = 1; i < pieces; ++i) out.push_back(mls.project(a + (b - a) * (double(i) / pieces)).position);
+  auto straight = [&](const Vec3& p, const Vec3& q) {
+    const int pieces = int(std::ceil((q - p).norm() / step));
+    for (int i = 1; i < pieces; ++i) out.push_back(mls.project(p + (q - p) * (double(i) / pieces)).position);
+  };
+  if ((b - a).norm() <= 3 * step) {
+    straight(a, b);
+    return;
+  }
+  const std::vector<int> path = shortest_path(cloud, 8, {cloud.nearest(a)}, {cloud.nearest(b)});
+  Vec3 last = a;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Vec3 p = mls.project(cloud.position(std::size_t(path[i]))).position;
+    straight(last, p);
+    out.push_back(p);
+    last = p;
+  }
+  straight(last, b);
 }
 
 }  // namespace
@@ -172,84 +188,73 @@ Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band, int
   return cut;
 }
 
-bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
+namespace {
+// The pieces the surface falls into when the pairs the cut crosses are removed (k nearest neighbours, pairs
+// on one sheet only: normals within 90°): a component label per point, and the components of the two ends
+// of one crossing pair. A non-separating loop leaves one large piece holding both ends of some crossing
+// pair; slivers between strands of the loop that run close together (its two separatrices can flow into
+// one valley) are small pieces of their own, so the test looks at the largest piece, not at any one pair.
+struct Pieces {
+  std::vector<int> label;
+  std::vector<std::size_t> size;
+  int largest = -1;
+  int other = -1;  // the largest piece across a crossing pair from the largest one (-1: none)
+  bool crossed_within = false;  // some crossing pair has both ends in the largest piece
+};
+
+Pieces cut_pieces(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
   const auto& nb = cloud.neighbours(k);
   const Points& normals = cloud.normals();
   const std::size_t n = cloud.size();
-  // Pairs on one sheet (normals within 90°) that the cut does not cross; and one pair it crosses.
-  std::vector<std::vector<int>> adj(n);
-  int from = -1, to = -1;
-  for (std::size_t i = 0; i < n; ++i) {
-    const int* q = nb.of(i);
+  std::vector<int> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = int(i);
+  auto find = [&](int a) {
+    while (parent[std::size_t(a)] != a) a = parent[std::size_t(a)] = parent[std::size_t(parent[std::size_t(a)])];
+    return a;
+  };
+  std::vector<std::pair<int, int>> crossing;
+  for (std::size_t p = 0; p < n; ++p) {
+    const int* q = nb.of(p);
     for (int j = 0; j < k; ++j) {
-      if (normals[i].dot(normals[std::size_t(q[j])]) <= 0) continue;
-      const int J = cut.jump(int(i), q[j]);
-      if (J == 1 && from < 0) from = int(i), to = q[j];
-      if (J != 0) continue;
-      adj[i].push_back(q[j]);
-      adj[std::size_t(q[j])].push_back(int(i));
+      const int r = q[j];
+      if (normals[p].dot(normals[std::size_t(r)]) <= 0) continue;
+      if (cut.jump(int(p), r) != 0) crossing.emplace_back(int(p), r);
+      else parent[std::size_t(find(int(p)))] = find(r);
     }
   }
-  if (from < 0) return false;
-  std::vector<char> seen(n, 0);
-  std::queue<int> queue;
-  queue.push(from);
-  seen[std::size_t(from)] = 1;
-  while (!queue.empty()) {
-    int p = queue.front();
-    queue.pop();
-    if (p == to) return true;
-    for (int q : adj[std::size_t(p)])
-      if (!seen[std::size_t(q)]) {
-        seen[std::size_t(q)] = 1;
-        queue.push(q);
-      }
+  Pieces P;
+  P.label.assign(n, -1);
+  std::vector<int> id(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int r = find(int(i));
+    if (id[std::size_t(r)] < 0) id[std::size_t(r)] = int(P.size.size()), P.size.push_back(0);
+    P.label[i] = id[std::size_t(r)];
+    ++P.size[std::size_t(P.label[i])];
   }
-  return false;
+  P.largest = int(std::max_element(P.size.begin(), P.size.end()) - P.size.begin());
+  for (auto [p, r] : crossing) {
+    const int a = P.label[std::size_t(p)], b = P.label[std::size_t(r)];
+    if (a == P.largest && b == P.largest) P.crossed_within = true;
+    const int o = a == P.largest ? b : b == P.largest ? a : -1;
+    if (o >= 0 && o != P.largest && (P.other < 0 || P.size[std::size_t(o)] > P.size[std::size_t(P.other)])) P.other = o;
+  }
+  return P;
+}
+}  // namespace
+
+bool is_non_separating(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
+  const Pieces P = cut_pieces(cloud, cut, k);
+  return P.crossed_within;
 }
 
 bool separates_boundaries(const pointcloud::Cloud& cloud, const Cut& cut, int k) {
-  const auto& nb = cloud.neighbours(k);
-  const Points& normals = cloud.normals();
+  const Pieces P = cut_pieces(cloud, cut, k);
+  if (P.crossed_within || P.other < 0) return false;
   const auto& boundary = cloud.boundaries().is_boundary;
-  const std::size_t n = cloud.size();
-  int from = -1, to = -1;
-  for (std::size_t i = 0; i < n && from < 0; ++i)
-    for (int j = 0; j < k; ++j)
-      if (cut.jump(int(i), nb.of(i)[j]) == 1) {
-        from = int(i), to = nb.of(i)[j];
-        break;
-      }
-  if (from < 0) return false;
-  // The side of each end without crossing the cut: whether it holds a boundary point, and the other end.
-  auto side_has_boundary = [&](int start, int other, bool* reached) {
-    std::vector<char> seen(n, 0);
-    std::queue<int> queue;
-    queue.push(start);
-    seen[std::size_t(start)] = 1;
-    bool found = false;
-    *reached = false;
-    while (!queue.empty()) {
-      const int p = queue.front();
-      queue.pop();
-      found = found || boundary[std::size_t(p)];
-      if (p == other) *reached = true;
-      const int* q = nb.of(std::size_t(p));
-      for (int j = 0; j < k; ++j) {
-        const int r = q[j];
-        if (seen[std::size_t(r)] || normals[std::size_t(p)].dot(normals[std::size_t(r)]) <= 0 || cut.jump(p, r) != 0)
-          continue;
-        seen[std::size_t(r)] = 1;
-        queue.push(r);
-      }
-    }
-    return found;
-  };
-  bool reached = false;
-  const bool a = side_has_boundary(from, to, &reached);
-  if (reached) return false;  // not separating at all
-  const bool c = side_has_boundary(to, from, &reached);
-  return a && c;
+  bool a = false, b = false;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (boundary[i]) a = a || P.label[i] == P.largest, b = b || P.label[i] == P.other;
+  return a && b;
 }
 
 int label_conflicts(const pointcloud::Cloud& cloud, const Loop& loop, const Cut& cut, int k) {
@@ -383,20 +388,11 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
       throw Error("homology: the saddle at " + where(sx) + " has " + std::to_string(starts.size()) + " " + way +
                   " sectors instead of 2; the Morse function is too noisy there (try more neighbours)");
     Curve c1 = tracer.trace(cloud.position(std::size_t(starts[0])), dir, &at_end);
-    // The second separatrix also stops where it comes within two band widths of the first one (away from
-    // the saddle): two strands of a loop closer than that would give the cut's band conflicting labels
-    // between them (a non-separating loop has no inside: facing strands can have opposite sides). The
-    // loop is closed there instead; its class changes by the loop formed by the two tails, and whether
-    // the loops still form a basis is checked below from the periods.
-    const double meet = 2 * band;
-    std::vector<char> target = at_end;
-    Points tail;
-    double run = 0;
-    for (std::size_t i = 1; i < c1.points.size(); ++i) {
-      run += (c1.points[i] - c1.points[i - 1]).norm();
-      if (run > 2 * s.ring_outer + meet) tail.push_back(c1.points[i]);
-    }
-    flag_near(cloud, tail, meet, target);
+    // Both separatrices run to the end. (Session 2 closed the loop where the second came within two bands
+    // of the first, against conflicting point labels between close strands; edge-crossing cuts have no
+    // such conflicts, and on knot1 that 3-D meeting test closed loops across the tube through the air, or
+    // after the two separatrices had merged into one valley: null-homologous loops, periods ≈ 0.)
+    const std::vector<char>& target = at_end;
     Curve c2 = tracer.trace(cloud.position(std::size_t(starts[1])), dir, &target);
     for (const Curve* c : {&c1, &c2})
       if (c->end != TraceEnd::target &&
@@ -406,33 +402,24 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
                     " before reaching the " + (dir < 0 ? "minimum" : "maximum") + " at " + where(end) +
                     "; the gradient field is too noisy (try more neighbours, or resample)");
 
-    // Close the loop: the end point (or the meeting point) → c1 reversed → saddle → c2 → back.
+    // Close the loop: the end point → c1 reversed → saddle → c2 → back.
     Loop loop;
     loop.saddle = s.point;
-    std::size_t c1_end = c1.points.size() - 1;
-    bool met = c2.end == TraceEnd::target && !at_end[std::size_t(c2.end_point)];
-    if (met) {
-      // The point of c1 nearest to where c2 stopped.
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < c1.points.size(); ++i) {
-        double d = (c1.points[i] - c2.points.back()).squaredNorm();
-        if (d < best) best = d, c1_end = i;
-      }
-    }
+    const std::size_t c1_end = c1.points.size() - 1;
     const double step = tracer.step_length();
     Points& P = loop.points;
-    if (!met) P.push_back(end);
+    P.push_back(end);
     for (std::size_t i = c1_end + 1; i-- > 0;) {
-      if (!P.empty()) bridge(tracer.projector(), P.back(), c1.points[i], step, P);
+      if (!P.empty()) bridge(cloud, tracer.projector(), P.back(), c1.points[i], step, P);
       P.push_back(c1.points[i]);
     }
-    bridge(tracer.projector(), P.back(), sx, step, P);
+    bridge(cloud, tracer.projector(), P.back(), sx, step, P);
     P.push_back(sx);
     for (const Vec3& x : c2.points) {
-      bridge(tracer.projector(), P.back(), x, step, P);
+      bridge(cloud, tracer.projector(), P.back(), x, step, P);
       P.push_back(x);
     }
-    bridge(tracer.projector(), P.back(), P.front(), step, P);
+    bridge(cloud, tracer.projector(), P.back(), P.front(), step, P);
     for (std::size_t i = 0; i < P.size(); ++i) loop.length += (P[(i + 1) % P.size()] - P[i]).norm();
     loop.nearest = nearest_sequence(cloud, P);
     return loop;
@@ -513,8 +500,8 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
       worst = std::max(worst, std::abs(p - std::round(p)));
       hb.intersection(i, j) = int(std::lround(p));
     }
-  if (worst > 0.25 || !(hb.intersection + hb.intersection.transpose()).isZero() ||
-      !hb.intersection.diagonal().isZero()) {
+  if ((worst > 0.25 || !(hb.intersection + hb.intersection.transpose()).isZero() ||
+      !hb.intersection.diagonal().isZero())) {
     std::ostringstream s;
     s << hb.loop_periods;
     throw Error("homology: the periods of the loops' dual forms are not the integer, antisymmetric intersection "

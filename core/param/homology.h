@@ -8,9 +8,9 @@
 // minimum; together they form a closed loop through s. Passing a saddle attaches a 1-handle to the sublevel
 // set {f < c}; with a single minimum every one of the 2g saddles adds one independent class to H1 of the
 // sublevel set, and H1 of {f < max} equals H1 of the surface. So the 2g descending loops form a basis of
-// H1(S) (over Z), and each is non-separating. When the two separatrices of a saddle meet before the minimum
-// (they flow into the same lower saddle's valley) the loop is closed there: the common tail would be
-// traversed twice in opposite directions, which changes neither the class nor the cut.
+// H1(S) (over Z), and each is non-separating. When the two separatrices of a saddle merge before the minimum
+// (they flow into the same valley) the common tail is traversed twice in opposite directions: that changes
+// neither the class nor the edge-crossing cut (pairs crossing both strands count +1 − 1).
 //
 // For each loop the periodic harmonic function of eq. (1) (jump 1 across its cut, param-core's solver) gives
 // the harmonic 1-form ω_j dual to it. The basis is not canonical: the intersection matrix I_ij = γ_i · γ_j

@@ -384,13 +384,48 @@ TEST(Patches, DoubleTorusCylindersAndSeams) {
   EXPECT_LT(p.distortion_mean, 1.05);
 }
 
-// === knot1.off (libcgal-demo, 3,200 vertices, a trefoil tube ~0.1 wide at spacing 0.024): the k = 12
-// umbrella graph joins facing strands (χ = 1 came out); the fair Morse function retries with k = 8 and
-// finds the torus. The homology loops on it still fail (their periods are not integers): a clear error.
+// === knot1.off (libcgal-demo, 3,200 vertices, a trefoil tube ~0.1 wide at spacing 0.024; issue 3
+// acceptance 2: genus 1, 0 zeros). The k = 12 umbrella graph joined facing strands (χ = 1 came out); the fair
+// Morse function retries with k = 8 and finds the torus. The homology forms then need the operators on one
+// sheet (same_sheet_neighbours: the 30-neighbour ball holds the tube's far wall) and loops closed along the
+// surface, not by a 3-D meeting test across the tube (session 2: periods 0.20, -0.62 instead of integers).
 TEST(Morse, Knot1IsATorusWithTheSparserGraph) {
   pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/knot1.off").data.positions);
   auto m = param::fair_morse_function(c);
   EXPECT_EQ(m.genus, 1);
   EXPECT_EQ(m.saddle_count, 2);
-  EXPECT_THROW(param::parameterize(c), Error);
+}
+
+TEST(Homology, Knot1FormsHaveIntegerPeriodsAndNoZeros) {
+  pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/knot1.off").data.positions);
+  auto lap = param::make_laplacian(c, "robust", 30);
+  param::GradientOperator grad(c, 24);
+  param::HomologyOptions o;
+  o.operator_k = 30;
+  auto hb = param::homology_basis(c, lap, grad, o);
+  ASSERT_EQ(hb.genus, 1);
+  ASSERT_EQ(hb.forms.size(), 2u);
+  EXPECT_EQ(std::abs(hb.intersection(0, 1)), 1);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(hb.loop_periods(i, j), hb.intersection(i, j), 0.05);  // measured within 0.01
+  auto pm = param::period_matrix(c, hb);
+  EXPECT_GT(pm.min_imaginary_eigenvalue, 0);
+  for (const auto& w : hb.forms) EXPECT_EQ(param::find_zeros(c, w, 0).count, 0);
+  // Through ps.parameterize: genus 1, 2 forms, 0 zeros.
+  auto p = param::parameterize(c);
+  EXPECT_EQ(p.genus, 1);
+  EXPECT_EQ(p.forms, 2);
+  EXPECT_EQ(p.zeros.size(), 0u);
+  EXPECT_LT(p.distortion_mean, 1.05);  // measured 1.0237
+}
+
+// === The 8,000-point double torus, seed 2: one descending loop passes a lower saddle on both sides, and
+// point labels gave its cut 5 conflicting pairs (a clear error in session 2). Cuts by edge crossings.
+TEST(Patches, DoubleTorusSeed2WithEdgeCrossingCuts) {
+  auto c = shapes::double_torus(1.0, 0.3, sampling(8000, 2));
+  auto p = param::parameterize(c);
+  EXPECT_EQ(p.genus, 2);
+  EXPECT_EQ(p.forms, 4);
+  EXPECT_EQ(p.zeros.size(), 2u);
+  EXPECT_LT(p.distortion_mean, 1.02);  // measured 1.0061
 }
