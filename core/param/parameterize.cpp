@@ -140,9 +140,14 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     throw Error("parameterize: the cloud is a closed genus-0 surface (a sphere): it has no holomorphic 1-form. "
                 "Open it with c:cut_hole (one hole maps to a rectangle, two to a periodic rectangle)");
   } else {
+    // Genus >= 1 with boundaries: homology_basis() finds the 2g + b - 1 loops and forms (param-topology,
+    // tested on tori with holes); the patch decomposition of that case is not built yet.
     throw Error("parameterize: found genus " + std::to_string(p.genus) + " with " + std::to_string(p.boundaries) +
-                " boundaries; this build maps disks (1 boundary), annuli/cylinders (2) and closed tori. "
-                "Open the surface (c:cut_hole) to reduce it to one of those");
+                " boundaries (2g + b - 1 = " + std::to_string(2 * p.genus + p.boundaries - 1) +
+                " holomorphic forms); their homology basis is computed (ps::param::homology_basis) but the "
+                "decomposition into rectangles is not built yet for genus >= 1 with boundaries. This build maps "
+                "disks (1 boundary), annuli/cylinders (2), genus 0 with more boundaries and closed surfaces of "
+                "genus >= 1: close the holes (parameterize the closed cloud) or cut it to one of those");
   }
   stages.mark("forms and integration");
 
