@@ -47,11 +47,32 @@ ZeroPoints find_zeros(const pointcloud::Cloud& cloud, const Points& omega1, int 
     z.count += -c.index;
     list << " (" << p.x() << ", " << p.y() << ", " << p.z() << ") ×" << -c.index;
   }
-  timer.set_extra(std::to_string(z.count) + " zeros");
-  if (expected >= 0 && z.count != expected) {
+  // Sign changes of ω1 · ν along each boundary loop (ν the outward conormal from the loop's order), on the
+  // values averaged over 5 consecutive loop points (the one-sided boundary stencils are noisy).
+  const Points& nrm = cloud.normals();
+  for (const auto& loop : cloud.boundaries().loops) {
+    const std::size_t m = loop.size();
+    if (m < 8) continue;
+    std::vector<double> v(m), smooth(m, 0.0);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = std::size_t(loop[k]);
+      const Vec3 t = x[std::size_t(loop[(k + 1) % m])] - x[std::size_t(loop[(k + m - 1) % m])];
+      const Vec3 nu = t.cross(nrm[i]);
+      v[k] = nu.norm() > 0 ? omega1[i].dot(nu.normalized()) : 0.0;
+    }
+    for (std::size_t k = 0; k < m; ++k)
+      for (int d = -2; d <= 2; ++d) smooth[k] += v[(k + m + std::size_t(d + int(m))) % m];
+    int changes = 0;
+    for (std::size_t k = 0; k < m; ++k)
+      if ((smooth[k] > 0) != (smooth[(k + 1) % m] > 0)) ++changes;
+    z.on_boundary += changes;
+  }
+  timer.set_extra(std::to_string(z.count) + " zeros, " + std::to_string(z.on_boundary) + " on the boundary");
+  if (expected >= 0 && 2 * z.count + z.on_boundary != 2 * expected) {
     std::ostringstream s;
     s << "zeros: found " << z.count << " zero points of the holomorphic 1-form (with multiplicity)";
     if (z.count) s << " at" << list.str();
+    if (z.on_boundary) s << " and " << z.on_boundary << " on the boundary (each counts one half)";
     if (z.unresolved) s << ", " << z.unresolved << " more candidates next to the boundary not resolved";
     s << "; the topology requires 2g - 2 + b = " << expected
       << ". The 1-form is inaccurate (try the robust Laplacian, more neighbours, or resample), or the topology "

@@ -26,12 +26,18 @@ struct ZeroPoint {
 
 struct ZeroPoints {
   std::vector<ZeroPoint> zeros;
-  int count = 0;          // with multiplicity
+  int count = 0;          // interior zeros, with multiplicity
   int unresolved = 0;     // candidate clusters next to the boundary, not counted
+  // Zeros on the boundary loops: where a form whose function is constant on each boundary is normal to it,
+  // ω1 = (∂f/∂ν) ν, so its zeros there are the sign changes of ω1 · ν along the loop. On the doubled surface
+  // (genus 2g + b − 1) an interior zero counts twice and a boundary zero once, so
+  //   count + on_boundary / 2 = 2g − 2 + b.
+  // Measured: each handle form of a torus with one hole has no interior zero and 2 on the rim.
+  int on_boundary = 0;
 };
 
-// omega1: one tangent vector per point. expected >= 0: throw ps::Error when the count differs (naming what
-// was found: positions, multiplicities, the expected 2g − 2 + b, and what to try). Default stencil k = 16:
+// omega1: one tangent vector per point. expected >= 0: throw ps::Error when count + on_boundary / 2 differs
+// (naming what was found: positions, multiplicities, the expected 2g − 2 + b, and what to try). Default stencil k = 16:
 // with 12 a basis form of the 6,000-point double torus showed a third, spurious zero at the curved neck.
 ZeroPoints find_zeros(const pointcloud::Cloud& cloud, const Points& omega1, int expected = -1,
                       const IndexOptions& options = IndexOptions{16});

@@ -429,3 +429,42 @@ TEST(Patches, DoubleTorusSeed2WithEdgeCrossingCuts) {
   EXPECT_EQ(p.zeros.size(), 2u);
   EXPECT_LT(p.distortion_mean, 1.02);  // measured 1.0061
 }
+
+// === Genus 1 with boundaries (issue 3: 2g + b − 1 forms): a torus with one and with two cut_hole holes. The
+// Morse function with an interior minimum gives 2g + b − 1 saddles and loops through the minimum; their forms
+// are 0 on every boundary; the intersection form has rank 2g and a (b − 1)-dimensional radical (the loop
+// around a hole); every basis form has 2g − 2 + b zeros counting those on a rim as halves (doubled surface).
+TEST(Homology, TorusWithHolesHas2gPlusBMinus1Forms) {
+  for (int holes = 1; holes <= 2; ++holes) {
+    auto c = shapes::torus(2.0, 1.0, sampling(6000));
+    c = c.cut_hole(Vec3(3, 0, 0), 0.5);
+    if (holes == 2) c = c.cut_hole(Vec3(-3, 0, 0), 0.5);
+    ASSERT_EQ(int(c.boundaries().loops.size()), holes);
+    auto lap = param::make_laplacian(c, "robust", 30);
+    param::GradientOperator grad(c, 24);
+    auto hb = param::homology_basis(c, lap, grad);
+    const int g = 1, b = holes, n = 2 * g + b - 1;
+    ASSERT_EQ(hb.genus, g);
+    ASSERT_EQ(hb.boundaries, b);
+    ASSERT_EQ(int(hb.loops.size()), n);
+    EXPECT_EQ(hb.morse.saddle_count, n);
+    // Periods are the intersection numbers (measured within 0.005), antisymmetric, of rank 2g.
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) EXPECT_NEAR(hb.loop_periods(i, j), hb.intersection(i, j), 0.03);
+    Eigen::MatrixXi C = hb.symplectic;
+    Eigen::MatrixXi J = C * hb.intersection * C.transpose();
+    EXPECT_EQ(J(0, 1), 1);
+    EXPECT_EQ(J(1, 0), -1);
+    for (int r = 2 * g; r < n; ++r) EXPECT_TRUE(J.row(r).isZero()) << "radical row " << r;
+    EXPECT_EQ(int(hb.boundary_forms.size()), b - 1);
+    // The loop forms vanish on the boundary values: every periodic function is 0 on the rims.
+    for (const auto& l : c.boundaries().loops)
+      for (const auto& f : hb.functions) EXPECT_EQ(f[l.front()], 0.0);
+    auto basis = param::holomorphic_basis(hb);
+    ASSERT_EQ(int(basis.size()), n);
+    for (const auto& w : basis) {
+      auto z = param::find_zeros(c, w, 2 * g - 2 + b);
+      EXPECT_EQ(2 * z.count + z.on_boundary, 2 * (2 * g - 2 + b));
+    }
+  }
+}
