@@ -1,0 +1,417 @@
+#include "core/fracture/fracture.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/fracture/segment.h"
+#include "core/shell/quadrature.h"
+#include "core/shell/reference_surface.h"
+
+namespace ps::fracture {
+
+void FractureOptions::check() const {
+  require(threshold > 0 && std::isfinite(threshold), "fracture: threshold must be a positive stress (got " +
+                                                         std::to_string(threshold) + ")");
+  require(secondary >= 1 && std::isfinite(secondary), "fracture: secondary must be ≥ 1 (a factor on threshold)");
+  require(speed >= 0 && std::isfinite(speed), "fracture: speed must be ≥ 0 (0: one cell per step at threshold)");
+  require(max_growth > 0 && std::isfinite(max_growth), "fracture: max_growth must be positive (cells per step)");
+  require(refine >= 0 && refine <= 6, "fracture: refine must be in 0..6 (extra quadtree levels near cracks)");
+  require(undersampling >= 0 && undersampling < 1, "fracture: undersampling must be in [0, 1)");
+  require(exclusion >= 0 && std::isfinite(exclusion), "fracture: exclusion must be ≥ 0 (cells)");
+  require(max_cracks >= 1, "fracture: max_cracks must be ≥ 1");
+  require(transparency.opaque_length > 0 && std::isfinite(transparency.opaque_length),
+          "fracture: transparency length must be positive (cells)");
+  require(transparency.gamma >= 1 && std::isfinite(transparency.gamma), "fracture: transparency gamma must be ≥ 1");
+}
+
+Fracture::Fracture(std::shared_ptr<const pointcloud::Cloud> cloud, std::shared_ptr<const param::Parameterization> param,
+                   const shell::Shell& shell, const FractureOptions& options)
+    : cloud_(std::move(cloud)), param_(std::move(param)), options_(options) {
+  require(cloud_ && param_, "fracture: needs the shell's cloud and parameterization");
+  options_.check();
+  domain_ = CrackDomain::from(*param_);
+  base_tree_ = shell.discretization().tree;
+  last_time_ = shell.time();
+}
+
+double Fracture::local_cell(const shell::Discretization& d, int patch, const Vec2& theta) const {
+  const int leaf = d.tree.locate(patch, theta);
+  return leaf >= 0 ? d.tree.cell(leaf).size.maxCoeff() : d.tree.spacing();
+}
+
+void Fracture::refresh_sites(const shell::Shell& shell) {
+  const shell::Discretization& d = shell.discretization();
+  if (sites_for_ == static_cast<const void*>(d.nodes.data()) && sites_nodes_ == d.node_count()) return;
+  sites_.clear();
+  for (const shell::Node& n : d.nodes) {
+    Site s;
+    s.patch = n.patch;
+    s.theta = n.theta;
+    s.cell = n.cell_size;
+    try {
+      s.shape = d.evaluate(n.patch, n.theta, 2);
+    } catch (const Error&) {
+      continue;  // a ghost node outside a ragged chart: no material to crack there
+    }
+    sites_.push_back(std::move(s));
+  }
+  sites_for_ = d.nodes.data();
+  sites_nodes_ = d.node_count();
+}
+
+bool Fracture::crack_direction(const shell::Shell& shell, const shell::ShapeValues& s, double& sigma, Vec2& c) const {
+  const shell::PointStress st = shell.stress_at(s);
+  sigma = st.max_principal;
+  const auto& X = shell.discretization().reference;
+  const Vec3 a1 = s.combine(s.N1, X), a2 = s.combine(s.N2, X);
+  const Vec3 n = a1.cross(a2);
+  if (!(n.norm() > 0) || !std::isfinite(sigma)) return false;
+  // The crack runs perpendicular to the principal direction in the tangent plane; its θ image solves
+  // [ā1 ā2] c = t (exact, conformal or not: on a conformal map c ⟂ the principal direction in θ too).
+  const Vec3 t = n.normalized().cross(st.direction);
+  if (!(t.norm() > 0.5)) return false;
+  Eigen::Matrix2d G;
+  G << a1.dot(a1), a1.dot(a2), a1.dot(a2), a2.dot(a2);
+  c = G.ldlt().solve(Vec2(a1.dot(t), a2.dot(t)));
+  return c.allFinite() && c.norm() > 0;
+}
+
+FractureFrame Fracture::update(shell::Shell& shell) {
+  const double t0 = log::now();
+  FractureFrame f;
+  f.step = shell.state().step;
+  f.time = shell.time();
+  const double dt = std::max(0.0, shell.time() - last_time_);
+  last_time_ = shell.time();
+  refresh_sites(shell);
+  const shell::Discretization& d = shell.discretization();
+  f.nodes_before = f.nodes_after = d.node_count();
+  const double sc = options_.threshold;
+
+  // 1. Stress at the node sites.
+  std::vector<double> sigma(sites_.size(), 0);
+  std::vector<Vec2> dir(sites_.size(), Vec2::Zero());
+  std::vector<char> ok(sites_.size(), 0);
+  for (std::size_t i = 0; i < sites_.size(); ++i) {
+    ok[i] = crack_direction(shell, sites_[i].shape, sigma[i], dir[i]);
+    if (ok[i]) f.max_stress = std::max(f.max_stress, sigma[i]);
+  }
+
+  // 2. Growth of the active tips, with σ₁ read half a cell ahead of each.
+  const int count = int(cracks_.size());
+  for (int k = 0; k < count; ++k) {
+    for (int end = 0; end < 2; ++end) {
+      Crack& c = cracks_[std::size_t(k)];
+      if ((end == 0 ? c.back : c.front) != TipState::active) continue;
+      Vec2 tip, out;
+      int patch;
+      if (end == 0) {
+        tip = c.back_point();
+        patch = c.back_patch();
+        out = c.back_direction();
+      } else {
+        const CrackPiece& p = c.pieces.front();
+        tip = p.points.front();
+        patch = p.patch;
+        Crack r = c;
+        r.reverse();
+        out = r.back_direction();
+      }
+      if (!(out.norm() > 0)) continue;
+      const double cell = local_cell(d, patch, tip);
+      // σ₁ and its direction one original cell ahead, beyond the transparent zone (s̄_c ≈ a cell) where the
+      // blended shape functions distort the tip field (measured: probing half a refined cell ahead let a
+      // straight mode-I crack wander 5° off its line over the plate).
+      const int base_leaf = base_tree_.locate(patch, tip);
+      const double ahead = base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : cell;
+      Vec2 probe = tip + ahead * out;
+      if (!domain_.patches[std::size_t(patch)].contains(probe)) probe = tip;
+      shell::ShapeValues s;
+      try {
+        s = d.evaluate(patch, probe, 2);
+      } catch (const Error&) {
+        continue;
+      }
+      double sig = 0;
+      Vec2 cdir;
+      if (!crack_direction(shell, s, sig, cdir) || sig < sc) continue;
+      if (cdir.dot(out) < 0) cdir = -cdir;
+      const double per_theta = cdir.norm();  // θ length per unit surface length
+      // The tip turns by half the angle the principal direction ahead indicates, and at most 30° per step.
+      // A kink puts the tip under mixed mode, whose field one cell ahead indicates about twice the turn back
+      // to the mode-I path: following it fully overshoots and the path zigzags with a growing amplitude
+      // (measured on the notched plate: ±30° kinks every step, the tip 0.058 off the line at the far edge;
+      // with the half turn the path stays within 0.005). Where the direction is ill defined (a ligament
+      // about to break) the 30° cap stops a tip from folding back onto itself.
+      {
+        const Vec2 u = cdir / per_theta, o = out.normalized();
+        const double turn = std::atan2(cross(o, u), o.dot(u));
+        const double a = std::clamp(0.5 * turn, -M_PI / 6, M_PI / 6);
+        cdir = per_theta * Vec2(std::cos(a) * o.x() - std::sin(a) * o.y(), std::sin(a) * o.x() + std::cos(a) * o.y());
+      }
+      double len = options_.speed > 0 ? options_.speed * (sig / sc) * dt * per_theta : cell * (sig / sc);
+      len = std::min(len, options_.max_growth * cell);
+      const Growth g = end == 0 ? grow_back(cracks_, k, domain_, cdir / per_theta, len)
+                                : grow_front(cracks_, k, domain_, cdir / per_theta, len);
+      if (g.length > 0) ++f.grown;
+      if (g.state != TipState::active) ++f.arrested;
+      f.seams_crossed += g.seams_crossed;
+    }
+  }
+
+  // 3. Initiation at the most stressed site (one per step).
+  if (int(cracks_.size()) < options_.max_cracks) {
+    const CrackView cv = view(cracks_, domain_, 0);
+    // A tip's singular field σ ≈ σ∞ √(a / 2r) exceeds 1.5 σ∞ out to r ≈ a / 4.5 (a: the crack length, edge
+    // crack; half length, centre crack): sites within half the crack's length of a tip are its own stress,
+    // not a new crack (measured: without this a notch spawned 8 cracks ahead of its tip in 8 updates).
+    struct Tip {
+      int patch;
+      Vec2 p;
+      double zone;
+    };
+    std::vector<Tip> tips;
+    for (const Crack& c : cracks_) {
+      const double zone = 0.5 * c.length();
+      if (c.front == TipState::active) tips.push_back({c.pieces.front().patch, c.pieces.front().points.front(), zone});
+      if (c.back == TipState::active) tips.push_back({c.back_patch(), c.back_point(), zone});
+    }
+    int best = -1;
+    double best_ratio = 1;
+    bool best_secondary = false;
+    for (std::size_t i = 0; i < sites_.size(); ++i) {
+      if (!ok[i]) continue;
+      const Site& s = sites_[i];
+      // In original cells: node insertion makes the cells near a crack smaller, not its stress field.
+      const int base_leaf = base_tree_.locate(s.patch, s.theta);
+      const double reach = options_.exclusion * (base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : s.cell);
+      bool near_tip = false;
+      for (const Tip& t : tips)
+        near_tip = near_tip || (t.patch == s.patch && (t.p - s.theta).norm() < std::max(reach, t.zone));
+      if (near_tip) continue;
+      const bool secondary = distance_to_cracks(cv, s.patch, s.theta) < reach;
+      const double ratio = sigma[i] / (secondary ? options_.secondary * sc : sc);
+      if (ratio > best_ratio) {
+        best_ratio = ratio;
+        best = int(i);
+        best_secondary = secondary;
+      }
+    }
+    if (best >= 0) {
+      const Site& s = sites_[std::size_t(best)];
+      char why[200];
+      std::snprintf(why, sizeof why, "fracture: crack starts at patch %d, θ = (%.4g, %.4g): σ1 %.3g = %.3g × its threshold%s",
+                    s.patch, s.theta.x(), s.theta.y(), sigma[std::size_t(best)], best_ratio,
+                    best_secondary ? " (secondary, near a crack)" : "");
+      log::info(why);
+      Crack c;
+      c.secondary = best_secondary;
+      c.pieces.push_back({s.patch, {s.theta}});
+      cracks_.push_back(c);
+      const int k = int(cracks_.size()) - 1;
+      const Vec2 u = dir[std::size_t(best)].normalized();
+      const double half = 0.5 * s.cell;
+      const Growth a = grow_back(cracks_, k, domain_, u, half);
+      const Growth b = grow_front(cracks_, k, domain_, -u, half);
+      f.arrested += (a.state != TipState::active) + (b.state != TipState::active);
+      if (cracks_.back().point_count() < 2) {
+        cracks_.pop_back();  // a site on a corner: nothing grew
+      } else {
+        ++f.initiated;
+      }
+    }
+  }
+
+  if (f.initiated > 0 || f.grown > 0) rebuild(shell, &f);
+  f.seconds = log::now() - t0;
+  if (f.initiated > 0 || f.grown > 0) {
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "fracture: step %ld (t = %.4g): %d cracks, %d new, %d tips grew, %d arrested, %d seam crossings; "
+                  "max σ1 %.3g (threshold %.3g); nodes %d -> %d; %.3g s (rebuild %.3g s)",
+                  f.step, f.time, int(cracks_.size()), f.initiated, f.grown, f.arrested, f.seams_crossed,
+                  f.max_stress, sc, f.nodes_before, f.nodes_after, f.seconds, f.rebuild_seconds);
+    log::info(buf);
+  }
+  frames_.push_back(f);
+  return f;
+}
+
+namespace {
+
+// rediscretize, splitting the leaves where the shape functions are degenerate (too few visible nodes
+// beside a crack) and trying again; a clear error when splitting cannot help.
+shell::Discretization build_checked(const pointcloud::Cloud& cloud, const param::Parameterization& param,
+                                    const shell::DiscretizationOptions& o, shell::Quadtree tree) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return shell::rediscretize(cloud, param, o, tree);
+    } catch (const Error& e) {
+      if (attempt >= 3)
+        throw Error(std::string("fracture: the shape functions beside the cracks stay degenerate after inserting "
+                                "nodes (") + e.what() + "); raise refine or eta");
+      const double eta = o.eta > 0 ? o.eta : shell::default_eta(o.basis);
+      std::vector<shell::Node> nodes = shell::place_nodes(tree, param, o.basis, eta, o.boundary_margin);
+      if (o.visibility) o.visibility->adjust_nodes(nodes);
+      shell::MlsOptions mls;
+      mls.basis = o.basis;
+      mls.weight = o.weight;
+      mls.min_rcond = o.min_rcond;
+      const shell::ShapeFunctions sf(nodes, param, mls, o.visibility);
+      std::set<int> bad;
+      for (const shell::CellPoint& q : shell::leaf_quadrature(tree, o.quadrature_order)) {
+        try {
+          sf.evaluate(tree.cell(q.cell).patch, q.theta, 2);
+        } catch (const Error&) {
+          bad.insert(q.cell);
+        }
+      }
+      for (std::size_t p = 0; p < param.theta.size(); ++p) {
+        try {
+          sf.evaluate(param.patch[p], param.theta[p], 2);
+        } catch (const Error&) {
+          bad.insert(tree.locate(param.patch[p], param.theta[p]));
+        }
+      }
+      int split = 0;
+      for (int c : bad)
+        if (c >= 0 && tree.cell(c).leaf() && tree.cell(c).level < 12) {
+          tree.split(c);
+          ++split;
+        }
+      if (split == 0)
+        throw Error(std::string("fracture: degenerate shape functions beside a crack (") + std::to_string(bad.size()) +
+                    " cells found, none can split): " + e.what());
+      log::detail("fracture: split " + std::to_string(split) + " degenerate cells beside the cracks, retrying");
+    }
+  }
+}
+
+}  // namespace
+
+void Fracture::rebuild(shell::Shell& shell, FractureFrame* frame) {
+  const double t0 = log::now();
+  const shell::Discretization& d = shell.discretization();
+  TransparencyOptions to = options_.transparency;
+  to.basis_order = shell::basis_order(d.options.basis);
+  double reach = 0;
+  for (const shell::Node& n : d.nodes) reach = std::max(reach, std::max(2 * n.half_width.maxCoeff(), (to.basis_order + 2.5) * 2 * n.cell_size));
+
+  // Node insertion (paper Fig. 9b; Pauly et al. 2005): cells of nodes near the cracks that lost too much
+  // of their neighbours' weight, and cells holding an active tip, split into four.
+  auto probe = std::make_shared<CrackVisibility>(cracks_, domain_, to, reach);
+  std::vector<shell::Node> probe_nodes = d.nodes;
+  probe->adjust_nodes(probe_nodes);
+  shell::Quadtree tree = d.tree;
+  std::vector<int> split;
+  if (options_.refine > 0) {
+    for (const shell::Node& n : d.nodes) {
+      const double dist = distance_to_cracks(probe->view(), n.patch, n.theta);
+      if (!(dist < n.half_width.maxCoeff())) continue;
+      const int base_leaf = base_tree_.locate(n.patch, n.theta);
+      const int base = base_leaf >= 0 ? base_tree_.cell(base_leaf).level : 0;
+      if (tree.cell(n.cell).level >= base + options_.refine) continue;
+      bool tip_here = false;
+      for (const Crack& c : cracks_) {
+        if (c.front == TipState::active && c.pieces.front().patch == n.patch)
+          tip_here = tip_here || (c.pieces.front().points.front() - n.theta).cwiseAbs().maxCoeff() <= n.cell_size;
+        if (c.back == TipState::active && c.back_patch() == n.patch)
+          tip_here = tip_here || (c.back_point() - n.theta).cwiseAbs().maxCoeff() <= n.cell_size;
+      }
+      if (tip_here || visible_fraction(d.shape_functions, *probe, n.patch, n.theta) < options_.undersampling)
+        split.push_back(n.cell);
+    }
+  }
+  for (int c : split)
+    if (tree.cell(c).leaf()) tree.split(c);
+
+  shell::DiscretizationOptions o = d.options;
+  o.visibility = std::make_shared<CrackVisibility>(cracks_, domain_, to, reach);
+  shell::Discretization nd = build_checked(*cloud_, *param_, o, std::move(tree));
+
+  // State transfer: the least-squares fit of the old displacement and velocity fields at the cloud points
+  // by the new shape functions (the same fit as the reference surface's).
+  const shell::DynamicState& st = shell.state();
+  const std::size_t np = d.cloud_points.size();
+  Points u(np, Vec3::Zero()), v(np, Vec3::Zero());
+  const bool has_v = st.v.size() == st.u.size();
+  for (std::size_t p = 0; p < np; ++p) {
+    const shell::ShapeValues& s = d.cloud_points[p];
+    for (int k = 0; k < s.size(); ++k) {
+      const int I = s.nodes[std::size_t(k)];
+      u[p] += s.N[k] * st.u.segment<3>(3 * I);
+      if (has_v) v[p] += s.N[k] * st.v.segment<3>(3 * I);
+    }
+  }
+  const int nn = nd.node_count();
+  const shell::ReferenceFit fu = shell::fit_reference_surface(u, nd.cloud_points, nn);
+  const shell::ReferenceFit fv = shell::fit_reference_surface(v, nd.cloud_points, nn);
+  Eigen::VectorXd un(3 * nn), vn(3 * nn);
+  for (int I = 0; I < nn; ++I) {
+    un.segment<3>(3 * I) = fu.nodal[std::size_t(I)];
+    vn.segment<3>(3 * I) = has_v ? fv.nodal[std::size_t(I)] : Vec3::Zero();
+  }
+  shell.rebuild(std::move(nd), std::move(un), std::move(vn));
+  sites_for_ = nullptr;
+  refresh_sites(shell);
+  if (frame) {
+    frame->rebuilt = true;
+    frame->nodes_after = shell.discretization().node_count();
+    frame->rebuild_seconds = log::now() - t0;
+  }
+}
+
+void Fracture::add_crack(shell::Shell& shell, int patch, const std::vector<Vec2>& points) {
+  require(patch >= 0 && patch < int(domain_.patches.size()),
+          "fracture: patch " + std::to_string(patch) + " does not exist (" + std::to_string(domain_.patches.size()) +
+              " patches)");
+  require(points.size() >= 2, "fracture: a crack needs at least 2 points");
+  const Eigen::AlignedBox2d& box = domain_.patches[std::size_t(patch)];
+  const double tol = 1e-9 * (1 + box.sizes().maxCoeff());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    require(points[i].allFinite(), "fracture: crack point " + std::to_string(i + 1) + " is not finite");
+    require((points[i] - box.min()).minCoeff() >= -tol && (box.max() - points[i]).minCoeff() >= -tol,
+            "fracture: crack point " + std::to_string(i + 1) + " lies outside patch " + std::to_string(patch));
+    if (i > 0) require((points[i] - points[i - 1]).norm() > 0, "fracture: crack points " + std::to_string(i) +
+                                                                   " and " + std::to_string(i + 1) + " coincide");
+  }
+  Crack c;
+  c.pieces.push_back({patch, points});
+  auto on_free_side = [&](const Vec2& p) {
+    for (int side = 0; side < 4; ++side)
+      if (shell::beyond_side(box, side, p) >= -tol && !domain_.seam_at(patch, side, p)) return true;
+    return false;
+  };
+  if (on_free_side(points.front())) c.front = TipState::boundary;
+  if (on_free_side(points.back())) c.back = TipState::boundary;
+  cracks_.push_back(std::move(c));
+  rebuild(shell);
+}
+
+std::vector<io::Polyline> Fracture::polylines() const {
+  std::vector<io::Polyline> out;
+  for (const Crack& c : cracks_)
+    for (const CrackPiece& p : c.pieces) {
+      io::Polyline l;
+      l.kind = io::line_kind::crack;
+      l.tag = p.patch;
+      for (const Vec2& q : p.points) l.points.emplace_back(q.x(), q.y(), 0);
+      out.push_back(std::move(l));
+    }
+  return out;
+}
+
+std::shared_ptr<Fracture> enable_fracture(shell::Shell& shell, std::shared_ptr<const pointcloud::Cloud> cloud,
+                                          std::shared_ptr<const param::Parameterization> param,
+                                          const FractureOptions& options) {
+  auto f = std::make_shared<Fracture>(std::move(cloud), std::move(param), shell, options);
+  shell.set_after_step([f](shell::Shell& s) { f->update(s); });
+  return f;
+}
+
+}  // namespace ps::fracture

@@ -1,0 +1,105 @@
+#pragma once
+// Fracture of a meshless thin shell (paper §4.3), driven after every time step of a shell::Shell:
+//
+// 1. Stress: the largest principal stress σ₁ over both faces (shell::PointStress) at every node centre and
+//    just ahead of every active crack tip.
+// 2. Growth: a tip advances while σ₁ ≥ σc there, by speed·(σ₁/σc)·Δt of surface length ("cracking speed
+//    proportional to the maximum eigenvalue"), perpendicular to the principal direction. The direction is
+//    mapped to the parameter plane through the reference tangents (exactly; on a conformal map it is just the
+//    perpendicular there). A tip stops at a free side or another crack (segment intersection) and continues
+//    across seams (crack.h).
+// 3. Initiation: the node site with the largest σ₁/σ_site > 1 starts a new crack (one per step: its stress
+//    relief is seen by the next solve), with σ_site = σc, or secondary·σc within `exclusion` cells of an
+//    existing crack (secondary fractures on the cracking surface, paper §4.3 after [44]). No site within
+//    `exclusion` cells of an active tip starts one: the tip's growth is that crack.
+// 4. Node insertion (Fig. 9b): a node whose visible weight fraction (Pauly et al. 2005) drops below
+//    `undersampling`, or whose cell holds an active tip, has its quadtree cell split (at most `refine` levels
+//    below its original level). The model is rebuilt on the new nodes with the transparency-weighted shape
+//    functions (transparency.h) and the state (u, v) is carried over by a least-squares fit at the cloud
+//    points; conditions and loads are re-applied by shell::Shell::rebuild.
+#include <memory>
+#include <vector>
+
+#include "core/fracture/crack.h"
+#include "core/fracture/transparency.h"
+#include "core/io/point_data.h"
+#include "core/shell/shell.h"
+
+namespace ps::fracture {
+
+// Mirrors s:fracture{...} (docs/API.md).
+struct FractureOptions {
+  double threshold = 0;          // σc (Lua threshold): required, > 0
+  double secondary = 1.5;        // threshold factor near existing cracks (≥ 1)
+  double speed = 0;              // surface length per unit time at σ₁ = σc; 0: one tip cell per step at σc
+  double max_growth = 2;         // cap per step, in tip cells (keeps the crack within the refined zone)
+  int refine = 1;                // extra quadtree levels allowed near cracks (0: no node insertion)
+  double undersampling = 0.5;    // visible weight fraction below which a node's cell is split
+  double exclusion = 2;          // cells (see 3. above)
+  int max_cracks = 64;
+  TransparencyOptions transparency;  // opaque_length, gamma (Lua transparency = {length =, gamma =})
+  void check() const;            // ps::Error naming the bad option
+};
+
+// What one fracture update did (logged when cracks changed).
+struct FractureFrame {
+  long step = 0;
+  double time = 0;
+  int initiated = 0, grown = 0, arrested = 0, seams_crossed = 0;
+  int nodes_before = 0, nodes_after = 0;
+  bool rebuilt = false;
+  double max_stress = 0;         // largest σ₁ over the node sites
+  double seconds = 0;            // wall time of the update (stress, growth, refinement, rebuild, transfer)
+  double rebuild_seconds = 0;
+};
+
+class Fracture {
+ public:
+  Fracture(std::shared_ptr<const pointcloud::Cloud> cloud, std::shared_ptr<const param::Parameterization> param,
+           const shell::Shell& shell, const FractureOptions& options);
+
+  // One update after a step (what the after-step hook runs); Δt from the shell's time since the last one.
+  FractureFrame update(shell::Shell& shell);
+  // Seeds a crack (tests, scripted notches): a polyline in one patch, both tips active unless they lie on a
+  // free side; the model is rebuilt with it.
+  void add_crack(shell::Shell& shell, int patch, const std::vector<Vec2>& points);
+  // Rebuilds the model for the current cracks (node insertion + transparency), carrying the state over.
+  void rebuild(shell::Shell& shell, FractureFrame* frame = nullptr);
+
+  const std::vector<Crack>& cracks() const { return cracks_; }
+  const FractureOptions& options() const { return options_; }
+  const std::vector<FractureFrame>& history() const { return frames_; }
+  // Crack pieces as polylines at (θ1, θ2, 0), kind io::line_kind::crack, tag = patch.
+  std::vector<io::Polyline> polylines() const;
+
+ private:
+  struct Site {
+    int patch = 0;
+    Vec2 theta = Vec2::Zero();
+    double cell = 0;
+    shell::ShapeValues shape;
+  };
+  void refresh_sites(const shell::Shell& shell);
+  // σ₁ and the crack direction in θ (unit surface length per θ: |c| = θ length per unit surface length).
+  bool crack_direction(const shell::Shell& shell, const shell::ShapeValues& s, double& sigma, Vec2& c) const;
+  double local_cell(const shell::Discretization& d, int patch, const Vec2& theta) const;
+
+  std::shared_ptr<const pointcloud::Cloud> cloud_;
+  std::shared_ptr<const param::Parameterization> param_;
+  FractureOptions options_;
+  CrackDomain domain_;
+  shell::Quadtree base_tree_;
+  std::vector<Crack> cracks_;
+  std::vector<Site> sites_;
+  const void* sites_for_ = nullptr;
+  int sites_nodes_ = -1;
+  double last_time_ = 0;
+  std::vector<FractureFrame> frames_;
+};
+
+// Turns fracture on for a shell: makes the Fracture and installs it as the shell's after-step hook.
+std::shared_ptr<Fracture> enable_fracture(shell::Shell& shell, std::shared_ptr<const pointcloud::Cloud> cloud,
+                                          std::shared_ptr<const param::Parameterization> param,
+                                          const FractureOptions& options);
+
+}  // namespace ps::fracture

@@ -1,0 +1,182 @@
+// Lua glue for fracture (lua-api.md "Shell": s:fracture, s:cracks): methods added to the Shell type. Only
+// argument checking and conversion; the method is core/fracture/fracture.h. Patches are 1-based here.
+#include <memory>
+#include <string>
+
+#include "core/fracture/fracture.h"
+#include "scripting/lua_runtime.h"
+#include "scripting/module.h"
+#include "scripting/shell_object.h"
+
+namespace ps::lua {
+
+namespace {
+
+ShellObject& shell_object(lua_State* L) {
+  auto& obj = check_object<ShellObject>(L, 1, kShellType, "self (use ':' to call methods)");
+  if (!obj.shell) throw ArgError("self is not a valid Shell");
+  return obj;
+}
+
+std::shared_ptr<fracture::Fracture> fracture_of(const ShellObject& obj) {
+  return std::static_pointer_cast<fracture::Fracture>(obj.fracture);
+}
+
+// {{u, v}, ...} at stack index idx.
+std::vector<Vec2> check_points(lua_State* L, int idx, const std::string& what) {
+  if (lua_type(L, idx) != LUA_TTABLE) throw ArgError(what + " must be a list of {u, v} points");
+  std::vector<Vec2> out;
+  const lua_Integer n = luaL_len(L, idx);
+  for (lua_Integer i = 1; i <= n; ++i) {
+    lua_geti(L, idx, i);
+    out.push_back(check_vec2(L, lua_gettop(L), (what + "[" + std::to_string(i) + "]").c_str()));
+    lua_pop(L, 1);
+  }
+  return out;
+}
+
+// s:fracture{threshold = σc, secondary = 1.5, speed = 0, max_growth = 2, refine = 1, undersampling = 0.5,
+//            exclusion = 2, max_cracks = 64, transparency = {length = 1, gamma = 2},
+//            cracks = {{patch = 1, points = {{u, v}, ...}}, ...}}
+int l_fracture(lua_State* L) {
+  return guarded(L, "Shell:fracture", [&] {
+    check_max_args(L, 2);
+    ShellObject& obj = shell_object(L);
+    if (lua_type(L, 2) != LUA_TTABLE) throw ArgError("expects an option table {threshold = σc, ...}");
+    Options opt(L, 2, {"threshold", "secondary", "speed", "max_growth", "refine", "undersampling", "exclusion",
+                       "max_cracks", "transparency", "cracks"});
+    if (!opt.has("threshold")) throw ArgError("threshold (the critical stress σc) is required");
+    if (obj.fracture) throw ArgError("fracture is already on for this shell");
+    fracture::FractureOptions o;
+    o.threshold = opt.number("threshold", 0);
+    o.secondary = opt.number("secondary", o.secondary);
+    o.speed = opt.number("speed", o.speed);
+    o.max_growth = opt.number("max_growth", o.max_growth);
+    o.refine = int(opt.integer("refine", o.refine));
+    o.undersampling = opt.number("undersampling", o.undersampling);
+    o.exclusion = opt.number("exclusion", o.exclusion);
+    o.max_cracks = int(opt.integer("max_cracks", o.max_cracks));
+    if (opt.push("transparency") != LUA_TNIL) {
+      if (lua_type(L, -1) != LUA_TTABLE) throw ArgError("transparency must be a table {length =, gamma =}");
+      Options t(L, lua_gettop(L), {"length", "gamma"});
+      o.transparency.opaque_length = t.number("length", o.transparency.opaque_length);
+      o.transparency.gamma = t.number("gamma", o.transparency.gamma);
+    }
+    lua_pop(L, 1);
+    o.check();
+    // Seeded cracks (notches) are read before anything changes, so a bad entry leaves the shell as it was.
+    struct Seed {
+      int patch;
+      std::vector<Vec2> points;
+    };
+    std::vector<Seed> seeds;
+    if (opt.push("cracks") != LUA_TNIL) {
+      const int list = lua_gettop(L);
+      if (lua_type(L, list) != LUA_TTABLE) throw ArgError("cracks must be a list of {patch =, points = {{u, v}, ...}}");
+      const lua_Integer n = luaL_len(L, list);
+      for (lua_Integer i = 1; i <= n; ++i) {
+        lua_geti(L, list, i);
+        const std::string what = "cracks[" + std::to_string(i) + "]";
+        if (lua_type(L, -1) != LUA_TTABLE) throw ArgError(what + " must be a table {patch =, points =}");
+        Options c(L, lua_gettop(L), {"patch", "points"});
+        Seed s;
+        s.patch = int(c.integer("patch", 1)) - 1;
+        if (c.push("points") == LUA_TNIL) throw ArgError(what + ".points is required");
+        s.points = check_points(L, lua_gettop(L), what + ".points");
+        lua_pop(L, 2);
+        seeds.push_back(std::move(s));
+      }
+    }
+    lua_pop(L, 1);
+    auto f = fracture::enable_fracture(*obj.shell, obj.cloud, obj.param, o);
+    for (const Seed& s : seeds) f->add_crack(*obj.shell, s.patch, s.points);
+    obj.fracture = f;
+    obj.domain_lines = [f] { return f->polylines(); };
+    return 0;
+  });
+}
+
+// s:cracks() → {{patch =, points = {{u, v}, ...}, front =, back =, secondary =, crack =}, ...}: one entry per
+// piece (a crack crossing seams has one piece per patch, `crack` numbers the whole crack).
+int l_cracks(lua_State* L) {
+  return guarded(L, "Shell:cracks", [&] {
+    check_max_args(L, 1);
+    ShellObject& obj = shell_object(L);
+    lua_newtable(L);
+    auto f = fracture_of(obj);
+    if (!f) return 1;
+    int row = 0;
+    const auto& cracks = f->cracks();
+    for (std::size_t k = 0; k < cracks.size(); ++k) {
+      const fracture::Crack& c = cracks[k];
+      for (std::size_t p = 0; p < c.pieces.size(); ++p) {
+        lua_newtable(L);
+        set_field(L, "patch", double(c.pieces[p].patch + 1));
+        set_field(L, "crack", double(k + 1));
+        set_field(L, "front", fracture::to_string(p == 0 ? c.front : fracture::TipState::active));
+        set_field(L, "back", fracture::to_string(p + 1 == c.pieces.size() ? c.back : fracture::TipState::active));
+        if (p > 0) set_field(L, "front", std::string("seam"));
+        if (p + 1 < c.pieces.size()) set_field(L, "back", std::string("seam"));
+        lua_pushboolean(L, c.secondary);
+        lua_setfield(L, -2, "secondary");
+        lua_newtable(L);
+        for (std::size_t i = 0; i < c.pieces[p].points.size(); ++i) {
+          push_vec2(L, c.pieces[p].points[i]);
+          lua_rawseti(L, -2, lua_Integer(i + 1));
+        }
+        lua_setfield(L, -2, "points");
+        lua_rawseti(L, -2, ++row);
+      }
+    }
+    return 1;
+  });
+}
+
+// s:fracture_frames() → the updates in which cracks changed: {{step =, time =, nodes_before =, nodes_after =,
+// initiated =, grown =, arrested =, seconds =, rebuild_seconds =, max_stress =}, ...}
+int l_fracture_frames(lua_State* L) {
+  return guarded(L, "Shell:fracture_frames", [&] {
+    check_max_args(L, 1);
+    ShellObject& obj = shell_object(L);
+    lua_newtable(L);
+    auto f = fracture_of(obj);
+    if (!f) return 1;
+    int row = 0;
+    for (const fracture::FractureFrame& fr : f->history()) {
+      if (!fr.rebuilt) continue;
+      lua_newtable(L);
+      set_field(L, "step", double(fr.step));
+      set_field(L, "time", fr.time);
+      set_field(L, "nodes_before", double(fr.nodes_before));
+      set_field(L, "nodes_after", double(fr.nodes_after));
+      set_field(L, "initiated", double(fr.initiated));
+      set_field(L, "grown", double(fr.grown));
+      set_field(L, "arrested", double(fr.arrested));
+      set_field(L, "seams_crossed", double(fr.seams_crossed));
+      set_field(L, "seconds", fr.seconds);
+      set_field(L, "rebuild_seconds", fr.rebuild_seconds);
+      set_field(L, "max_stress", fr.max_stress);
+      lua_rawseti(L, -2, ++row);
+    }
+    return 1;
+  });
+}
+
+}  // namespace
+
+void open_fracture(lua_State* L) {
+  luaL_getmetatable(L, kShellType);
+  if (lua_type(L, -1) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    return;  // no shell stage: nothing to fracture
+  }
+  lua_getfield(L, -1, "__index");
+  static const luaL_Reg methods[] = {{"fracture", l_fracture},
+                                     {"cracks", l_cracks},
+                                     {"fracture_frames", l_fracture_frames},
+                                     {nullptr, nullptr}};
+  luaL_setfuncs(L, methods, 0);
+  lua_pop(L, 2);
+}
+
+}  // namespace ps::lua

@@ -1,0 +1,327 @@
+// Fracture of a meshless plate (paper §4.3): transparency-weighted shape functions (visibility, partition
+// of unity, continuity at the tip), crack initiation and growth perpendicular to a uniaxial load, no crack
+// below the threshold, arrest at the boundary, opening of the crack faces, node insertion near the tip
+// with a model that stays solvable, and visibility across the seam of a cylinder.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/common/error.h"
+#include "core/fracture/fracture.h"
+#include "core/fracture/segment.h"
+#include "core/shell/shell.h"
+#include "tests/shell/analytic_param.h"
+
+using namespace ps;
+using namespace ps::fracture;
+using ps::shell::Shell;
+
+namespace {
+
+struct Plate {
+  std::shared_ptr<pointcloud::Cloud> cloud;
+  std::shared_ptr<param::Parameterization> param;
+  std::vector<int> left, right;
+  int left_mid = -1, right_mid = -1;
+};
+
+// The unit plate [−½, ½]², θ = (x, y).
+Plate make_plate(int points) {
+  auto shape = ps::shell::testing::plate(1.0, 1.0, points);
+  Plate p;
+  p.param = std::make_shared<param::Parameterization>(shape.param);
+  p.cloud = std::shared_ptr<pointcloud::Cloud>(std::move(shape.cloud));
+  double best = 1e9, best_right = 1e9;
+  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
+    const Vec3& x = p.cloud->position(i);
+    if (std::abs(x.x() - 0.5) < 1e-9 && std::abs(x.y()) < best_right) best_right = std::abs(x.y()), p.right_mid = int(i);
+    if (std::abs(x.x() + 0.5) < 1e-9) {
+      p.left.push_back(int(i));
+      if (std::abs(x.y()) < best) best = std::abs(x.y()), p.left_mid = int(i);
+    }
+    if (std::abs(x.x() - 0.5) < 1e-9) p.right.push_back(int(i));
+  }
+  return p;
+}
+
+constexpr double kThickness = 0.01;
+
+shell::ShellOptions plate_options(int nodes) {
+  shell::ShellOptions o;
+  o.material.E = 1e7;
+  o.material.nu = 0.3;
+  o.material.thickness = kThickness;
+  o.material.density = 1000;
+  o.nonlinear = false;
+  o.discretization.target_nodes = nodes;
+  o.discretization.basis = shell::Basis::quadratic;
+  return o;
+}
+
+// Uniaxial tension σ along x: left edge held in x (and z), right edge pulled, one point held in y.
+std::unique_ptr<Shell> pulled_plate(const Plate& p, double sigma, int nodes = 300) {
+  auto s = std::make_unique<Shell>(*p.cloud, *p.param, plate_options(nodes));
+  s->fix(p.left, "xz");
+  s->fix(p.right, "z");
+  s->fix({p.left_mid}, "y");
+  s->force(p.right, [sigma](double) { return Vec3(sigma * 1.0 * kThickness, 0, 0); });
+  return s;
+}
+
+// The same stress pulled from both edges, held only against rigid motion (one point in x and y, one in y):
+// symmetric about x = 0, so a crack on that line stays in mode I as the halves swing open.
+std::unique_ptr<Shell> pulled_both_ways(const Plate& p, double sigma) {
+  auto s = std::make_unique<Shell>(*p.cloud, *p.param, plate_options(300));
+  std::vector<int> edges = p.left;
+  edges.insert(edges.end(), p.right.begin(), p.right.end());
+  s->fix(edges, "z");
+  s->fix({p.left_mid}, "xy");
+  s->fix({p.right_mid}, "y");
+  s->force(p.left, [sigma](double) { return Vec3(-sigma * 1.0 * kThickness, 0, 0); });
+  s->force(p.right, [sigma](double) { return Vec3(sigma * 1.0 * kThickness, 0, 0); });
+  return s;
+}
+
+double angle_from_y_deg(const Vec2& d) { return std::atan2(std::abs(d.x()), std::abs(d.y())) * 180 / M_PI; }
+
+}  // namespace
+
+TEST(Fracture, TransparencyMakesShapeFunctionsDiscontinuousOnlyAcrossTheCrack) {
+  const Plate p = make_plate(2500);
+  auto s = pulled_plate(p, 1e4);
+  FractureOptions o;
+  o.threshold = 1e9;  // no growth: only the seeded crack
+  o.refine = 0;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  // A vertical crack x = 0, y ∈ [−0.25, 0.25] with both tips active.
+  f->add_crack(*s, 0, {Vec2(0, -0.25), Vec2(0, 0.25)});
+  const shell::Discretization& d = s->discretization();
+  const double h = d.tree.spacing();
+  // (1) Beside the middle of the crack no node on the other side is seen (visibility criterion).
+  for (double y : {-0.1, 0.0, 0.12}) {
+    for (double side : {-1.0, 1.0}) {
+      const Vec2 q(side * 0.3 * h, y);
+      const shell::ShapeValues v = d.evaluate(0, q, 2);
+      for (int k = 0; k < v.size(); ++k) {
+        Vec2 xi = d.nodes[std::size_t(v.nodes[std::size_t(k)])].theta;
+        // Nodes on the crack line (the column x = 0) belong to its left side (transparency.cpp).
+        if (std::abs(xi.x()) < 1e-12 && std::abs(xi.y()) <= 0.25) xi.x() = -1e-9;
+        const SegmentHit hit = intersect(xi, q, Vec2(0, -0.25), Vec2(0, 0.25));
+        const double to_tip = hit.hit ? std::min(hit.point.y() + 0.25, 0.25 - hit.point.y()) : 1e9;
+        if (hit.hit && to_tip > 1.001 * d.nodes[std::size_t(v.nodes[std::size_t(k)])].cell_size)
+          ADD_FAILURE() << "node " << v.nodes[std::size_t(k)] << " at (" << xi.x() << ", " << xi.y()
+                        << ") behind the crack has weight " << v.N[k] << " at (" << q.x() << ", " << q.y() << "); crossing at "
+                        << hit.point.y() << ", cell " << d.nodes[std::size_t(v.nodes[std::size_t(k)])].cell_size;
+      }
+      // (2) Partition of unity and zero-sum derivatives on each side.
+      EXPECT_NEAR(v.N.sum(), 1.0, 1e-9);
+      EXPECT_NEAR(v.N1.sum(), 0.0, 1e-6 / h);
+      EXPECT_NEAR(v.N2.sum(), 0.0, 1e-6 / h);
+      EXPECT_NEAR(v.N11.sum(), 0.0, 1e-5 / (h * h));
+      // Linear completeness: Σ N θ = θ.
+      Vec2 x = Vec2::Zero();
+      for (int k = 0; k < v.size(); ++k) x += v.N[k] * d.nodes[std::size_t(v.nodes[std::size_t(k)])].theta;
+      EXPECT_NEAR((x - q).norm(), 0, 1e-9);
+    }
+  }
+  // (3) The field x ↦ φ is discontinuous across the crack (a jump of order 1 in some φ_I) ...
+  auto jump = [&](double y, double eps) {
+    const shell::ShapeValues a = d.evaluate(0, Vec2(-eps, y), 0), b = d.evaluate(0, Vec2(eps, y), 0);
+    std::map<int, double> diff;
+    for (int k = 0; k < a.size(); ++k) diff[a.nodes[std::size_t(k)]] += a.N[k];
+    for (int k = 0; k < b.size(); ++k) diff[b.nodes[std::size_t(k)]] -= b.N[k];
+    double m = 0;
+    int worst = -1;
+    for (auto& [node, v] : diff)
+      if (std::abs(v) > m) m = std::abs(v), worst = node;
+    if (worst >= 0)
+      std::printf("  jump at y = %.4f: node %d at (%.4f, %.4f)\n", y, worst, d.nodes[std::size_t(worst)].theta.x(),
+                  d.nodes[std::size_t(worst)].theta.y());
+    return m;
+  };
+  EXPECT_GT(jump(0.0, 1e-7), 0.1);
+  // ... and continuous across the ray beyond the tip (transparency), converging as the gap closes.
+  const double beyond = 0.25 + 0.3 * h;
+  const double j1 = jump(beyond, 1e-3 * h), j2 = jump(beyond, 1e-5 * h);
+  std::printf("jump across the crack %.3g; across the tip ray %.3g (gap 1e-3 h), %.3g (1e-5 h)\n", jump(0.0, 1e-7), j1, j2);
+  EXPECT_LT(j1, 1e-2);
+  EXPECT_LT(j2, 1e-4);
+  EXPECT_LT(j2, 0.05 * j1);
+}
+
+TEST(Fracture, OpeningUnderTensionAndRefinementNearTheTips) {
+  const Plate p = make_plate(2500);
+  auto s = pulled_plate(p, 1e4);
+  const int before = s->discretization().node_count();
+  double base = 0;
+  for (const auto& n : s->discretization().nodes) base = std::max(base, n.cell_size);
+  FractureOptions o;
+  o.threshold = 1e9;
+  o.refine = 1;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  f->add_crack(*s, 0, {Vec2(0, -0.25), Vec2(0, 0.25)});
+  const int after = s->discretization().node_count();
+  std::printf("nodes %d -> %d\n", before, after);
+  EXPECT_GT(after, before);
+  // The split cells (half the original size) all sit along the crack.
+  int fine_near = 0, fine_far = 0;
+  for (const auto& n : s->discretization().nodes) {
+    if (n.cell_size > 0.75 * base) continue;
+    (std::abs(n.theta.x()) < 3 * base && std::abs(n.theta.y()) < 0.25 + 3 * base ? fine_near : fine_far)++;
+  }
+  EXPECT_GT(fine_near, 0);
+  EXPECT_EQ(fine_far, 0);
+  // Still solvable; the crack faces separate (opening along the load), the uncracked field does not jump.
+  s->solve_static({});
+  const shell::Discretization& d = s->discretization();
+  auto ux = [&](const Vec2& q) {
+    const shell::ShapeValues v = d.evaluate(0, q, 0);
+    double u = 0;
+    for (int k = 0; k < v.size(); ++k) u += v.N[k] * s->nodal_displacements()[3 * v.nodes[std::size_t(k)]];
+    return u;
+  };
+  const double eps = 1e-4;
+  const double open_mid = ux(Vec2(eps, 0)) - ux(Vec2(-eps, 0));
+  const double strain = 1e4 / 1e7;  // σ/E
+  const double open_far = ux(Vec2(eps, 0.45)) - ux(Vec2(-eps, 0.45));
+  std::printf("opening at mid crack %.4g, across uncracked material %.4g (strain × gap %.3g)\n", open_mid, open_far,
+              2 * eps * strain);
+  // Griffith's centre crack of half length a in an infinite plate opens 4σa/E at its centre (plane stress):
+  // 1e-3 here; the finite plate opens more. Uncracked material moves like the strain (≈ 2e-7).
+  EXPECT_GT(open_mid, 0.5 * 4 * 1e4 * 0.25 / 1e7);
+  EXPECT_LT(open_mid, 4 * 4 * 1e4 * 0.25 / 1e7);
+  EXPECT_LT(std::abs(open_far), 1e-5);
+  // The deformed cloud points on the two faces separate by the same opening.
+  double left = 0, right = 0;
+  int nl = 0, nr = 0;
+  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
+    const Vec3 x = p.cloud->position(i);
+    if (std::abs(x.y()) > 0.1 || std::abs(x.x()) > 0.02) continue;
+    (x.x() < 0 ? left : right) += s->displacement(int(i)).x();
+    (x.x() < 0 ? nl : nr)++;
+  }
+  ASSERT_GT(nl, 0);
+  ASSERT_GT(nr, 0);
+  EXPECT_GT(right / nr - left / nl, 0.5 * open_mid);
+}
+
+TEST(Fracture, UniaxialTensionAboveThresholdCracksPerpendicularToTheLoad) {
+  const Plate p = make_plate(2500);
+  const double sigma = 1e4;
+  auto s = pulled_plate(p, sigma);
+  FractureOptions o;
+  o.threshold = 0.8 * sigma;
+  o.refine = 1;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  s->solve_static({});
+  const FractureFrame fr = f->update(*s);
+  EXPECT_EQ(fr.initiated, 1);
+  ASSERT_EQ(f->cracks().size(), 1u);
+  const auto& pts = f->cracks()[0].pieces[0].points;
+  ASSERT_GE(pts.size(), 2u);
+  const double a = angle_from_y_deg(pts.back() - pts.front());
+  std::printf("initiated at (%.3f, %.3f), %.2f degrees from the y axis (load along x)\n", 0.5 * (pts.front() + pts.back()).x(),
+              0.5 * (pts.front() + pts.back()).y(), a);
+  EXPECT_LT(a, 3.0);
+}
+
+TEST(Fracture, NoCrackBelowThreshold) {
+  const Plate p = make_plate(2500);
+  const double sigma = 1e4;
+  auto s = pulled_plate(p, sigma);
+  FractureOptions o;
+  o.threshold = 1.5 * sigma;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  s->solve_static({});
+  for (int k = 0; k < 3; ++k) {
+    const FractureFrame fr = f->update(*s);
+    EXPECT_EQ(fr.initiated, 0);
+    EXPECT_GT(fr.max_stress, 0.9 * sigma);
+    EXPECT_LT(fr.max_stress, 1.5 * sigma);
+  }
+  EXPECT_TRUE(f->cracks().empty());
+}
+
+TEST(Fracture, NotchGrowsPerpendicularToTheLoadAndArrestsAtTheBoundary) {
+  const Plate p = make_plate(2500);
+  const double sigma = 1e4;
+  auto s = pulled_both_ways(p, sigma);
+  FractureOptions o;
+  o.threshold = 1.2 * sigma;   // the plate holds; the notch tip's concentration does not
+  o.refine = 1;
+  // One crack: under a fixed force the ligament's net stress soon exceeds the threshold everywhere, and the
+  // max-stress rule would rightly start more cracks there (the scenario 401 shows them).
+  o.max_cracks = 1;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  f->add_crack(*s, 0, {Vec2(0, -0.5), Vec2(0, -0.35)});
+  ASSERT_EQ(f->cracks()[0].front, TipState::boundary);
+  int updates = 0;
+  for (; updates < 30 && f->cracks()[0].back == TipState::active; ++updates) {
+    s->solve_static({});
+    const FractureFrame fr = f->update(*s);
+    EXPECT_EQ(fr.initiated, 0) << "update " << updates;
+    if (fr.grown == 0) break;
+  }
+  for (const Crack& k : f->cracks())
+    std::printf("crack %s: (%.3f, %.3f) .. (%.3f, %.3f) %s\n", k.secondary ? "secondary" : "primary", k.pieces[0].points.front().x(),
+                k.pieces[0].points.front().y(), k.back_point().x(), k.back_point().y(), to_string(k.back).c_str());
+  const Crack& c = f->cracks()[0];
+  for (const Vec2& q : c.pieces[0].points) std::printf("  (%.4f, %.4f)", q.x(), q.y());
+  std::printf("\n");
+  std::printf("%d updates, %zu cracks, crack length %.3f, back tip %s at (%.3f, %.3f), nodes %d\n", updates,
+              f->cracks().size(), c.length(), to_string(c.back).c_str(), c.back_point().x(), c.back_point().y(),
+              s->discretization().node_count());
+  EXPECT_EQ(c.back, TipState::boundary);
+  EXPECT_NEAR(c.back_point().y(), 0.5, 1e-12);
+  for (const Vec2& q : c.pieces[0].points) EXPECT_LT(std::abs(q.x()), std::tan(4 * M_PI / 180) * (q.y() + 0.5) + 1e-12);
+}
+
+TEST(Fracture, VisibilityAcrossTheSeamOfACylinder) {
+  // A hoop crack z = 0 that crosses the seam θ1 = 2π ≡ 0 of an open cylinder: a point just above it in
+  // patch coordinates near θ1 = 0 must not see nodes below it on the far side of the seam.
+  auto shape = ps::shell::testing::open_cylinder(1.0, 2.0, 3000);
+  const CrackDomain dom = CrackDomain::from(shape.param);
+  const double lo = dom.patches[0].min().x(), hi = dom.patches[0].max().x();
+  std::vector<Crack> cracks(1);
+  cracks[0].pieces.push_back({0, {Vec2(hi - 1.0, 0.0), Vec2(hi - 0.5, 0.0)}});
+  grow_back(cracks, 0, dom, Vec2(1, 0), 1.5);   // across the seam to θ1 = lo + 1
+  ASSERT_EQ(cracks[0].pieces.size(), 2u);
+  shell::DiscretizationOptions o;
+  o.target_nodes = 400;
+  TransparencyOptions to;
+  to.basis_order = 2;
+  o.visibility = std::make_shared<CrackVisibility>(cracks, dom, to, 2.0);
+  const shell::Discretization d = shell::discretize(*shape.cloud, shape.param, o);
+  const double h = d.tree.spacing();
+  for (double x : {lo + 0.02, hi - 0.02}) {
+    const Vec2 q(x, 0.3 * h);
+    const shell::ShapeValues v = d.evaluate(0, q, 2);
+    EXPECT_NEAR(v.N.sum(), 1.0, 1e-9);
+    int across_seam = 0;
+    for (int k = 0; k < v.size(); ++k) {
+      const shell::Node& n = d.nodes[std::size_t(v.nodes[std::size_t(k)])];
+      const bool other_end = std::abs(n.theta.x() - x) > M_PI;
+      across_seam += other_end;
+      EXPECT_FALSE(n.theta.y() < 0 && std::abs(n.theta.x() - (x < M_PI ? hi : lo)) < 3 * h && other_end)
+          << "node below the crack across the seam is visible";
+      EXPECT_FALSE(n.theta.y() < 0 && !other_end) << "node below the crack is visible";
+    }
+    EXPECT_GT(across_seam, 0);   // the support does reach across the seam (above the crack)
+  }
+}
+
+TEST(Fracture, BadOptionsAreErrors) {
+  const Plate p = make_plate(800);
+  auto s = pulled_plate(p, 1e4, 100);
+  FractureOptions o;
+  EXPECT_THROW(enable_fracture(*s, p.cloud, p.param, o), Error);   // no threshold
+  o.threshold = 1;
+  o.secondary = 0.5;
+  EXPECT_THROW(enable_fracture(*s, p.cloud, p.param, o), Error);
+  o.secondary = 1.5;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  EXPECT_THROW(f->add_crack(*s, 1, {Vec2(0, 0), Vec2(0, 0.1)}), Error);   // no patch 1
+  EXPECT_THROW(f->add_crack(*s, 0, {Vec2(0, 0)}), Error);
+  EXPECT_THROW(f->add_crack(*s, 0, {Vec2(0, 0), Vec2(0, 0.9)}), Error);   // outside the plate
+}
