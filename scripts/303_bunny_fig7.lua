@@ -1,10 +1,10 @@
 -- 303: the paper's Fig. 7 — the bunny (libcgal-demo bunny00.off vertices) as a meshless thin shell, held at
 -- the bottom (pink balls) and pulled by two constant forces at the ear tips (blue arrows), for a stiff and a
 -- soft material (Young's modulus 5e7 and 1e7). Same opening and parameterization as Fig. 4 / scenario 203:
--- holes at the two ear tips and the bottom, one chart of the disk with its two boundary forms combined.
--- The chart does not fill its rectangle (ragged margins): the discretization keeps nodes and quadrature where
--- the cloud is (docs/shell.md "Charts that do not fill their rectangle"). Known limit: the chart's cut curve
--- is not opened in θ, so the shell is glued across it (reference fit rms 2 % of the size; docs/shell.md).
+-- holes at the two ear tips and the bottom, the two boundary forms combined, cut along the critical level
+-- curve through the zero into three cylinders (paper §3.2 steps 2-4; docs/param.md "Genus 0 with b ≥ 3"):
+-- three rectangles glued by the seam table, so the shell's supports cross the seams and nothing is glued
+-- across a fold (the session-2 single chart with slits gave a reference fit rms of 1.8 % of the size).
 --   pointshell scripts/303_bunny_fig7.lua [bunny00.off]
 -- Writes out/bunny_fig7_E5e7.pvd (+ frames) and out/bunny_fig7_E1e7.pvd, and the stress images
 -- out/bunny_fig7_E5e7.png, out/bunny_fig7_E1e7.png (and *_displacement.png).

@@ -98,7 +98,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
 
   // === 3-4. Forms, combination, integration, domain
   Chart chart;
-  bool patched = false;  // genus >= 2: the patch decomposition writes p itself
+  bool patched = false;  // genus >= 2, or genus 0 with b >= 3: the patch decomposition writes p itself
   if (p.genus >= 2 && p.boundaries == 0 && !hb.functions.empty()) {
     require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
     PatchOptions po;
@@ -130,12 +130,12 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     p.combination = t.combination;
   } else if (p.genus == 0 && p.boundaries >= 3) {
     require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
-    FormsChart fc = boundary_forms_map(cloud, lap, grad, loops, o.combine, o.solver, o.integration);
-    chart = std::move(fc.chart);
-    chart.slits = fc.slits;
-    chart.slit_cuts = std::move(fc.slit_cuts);
-    p.basis = std::move(fc.basis);
-    p.combination = fc.combination;
+    // The boundary forms' chart is one disk with b − 1 slits across which θ jumps: not a domain the shell
+    // can use (material on both sides of a slit overlaps in the plane). Cut it into cylinders along the
+    // critical level curves through its zeros instead (paper §3.2 steps 2-4, core/param/patches.h).
+    const FormsChart fc = boundary_forms_map(cloud, lap, grad, loops, o.combine, o.solver, o.integration);
+    decompose_boundary_forms(cloud, grad, fc, loops, PatchOptions{}, p);
+    patched = true;
   } else if (p.genus == 0 && p.boundaries == 0) {
     throw Error("parameterize: the cloud is a closed genus-0 surface (a sphere): it has no holomorphic 1-form. "
                 "Open it with c:cut_hole (one hole maps to a rectangle, two to a periodic rectangle)");

@@ -10,6 +10,7 @@
 
 #include "core/common/error.h"
 #include "core/common/log.h"
+#include "core/param/boundary_forms.h"
 #include "core/param/chart.h"
 #include "core/param/integrate.h"
 #include "core/param/zeros.h"
@@ -65,12 +66,474 @@ struct Crossing {
   double t1 = 0;      // θ1 translation A → B
 };
 
+// The form whose level curves cut the surface: θ2 (its level function) and θ1 = ∫ω1 on the surface cut
+// along `cuts`, ω1 = −*ω2, ω2 = ∇θ2. Closed genus g >= 2: θ2 circle valued (period 1, integer jumps
+// c2 across the homology cuts). Genus 0 with boundaries: θ2 real (an exact form: no jumps), constant on
+// every boundary loop (the rims).
+struct LevelForm {
+  Eigen::VectorXd F;            // θ2
+  bool circular = true;         // θ2 in R/Z (else in R)
+  Points w1, w2;                // ω1, ω2
+  Eigen::VectorXd T1;           // θ1 on the cut surface
+  std::vector<double> p1, c2;   // jumps of θ1 and θ2 across each cut
+  std::vector<int> zeros;       // one cloud point per zero
+  std::vector<double> levels;   // distinct critical levels (θ2 at the zeros; mod 1 when circular), sorted
+  std::vector<char> rim;        // per point: on a boundary loop (empty: closed surface)
+};
+
+// Steps 2-4 of §3.2 for a level form: intervals between the critical levels, cylinders = connected
+// pieces of each, θ1 unwrapped on each and wrapped at one value (the slice), the seam table, the
+// rectangles laid out apart in the plane. Writes theta, patch, lambda, distortion, patches, seams,
+// zeros and omega1/2 of `out`, θ scaled so the mean λ is 1; returns that scale σ.
+double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator& grad, const std::vector<Cut>& cuts,
+                          const LevelForm& form, const PatchOptions& options, Parameterization& out) {
+  const std::size_t n = cloud.size();
+  const int nc = int(cuts.size());
+  const Points& x = cloud.positions();
+  const double h = cloud.spacing();
+  const Points& w1 = form.w1;
+  const std::vector<int>& zero_points = form.zeros;
+  const std::vector<char> no_rim;
+  const std::vector<char>& rim = form.rim.empty() ? no_rim : form.rim;
+  auto on_rim = [&](std::size_t i) { return !rim.empty() && rim[i]; };
+
+  // Conformal factor and distortion of the multivalued map (θ1, θ2) with the cuts' jumps as slits:
+  // the same Jacobians as the patches' (they differ from it by translations only).
+  std::vector<Vec2> global(n);
+  for (std::size_t i = 0; i < n; ++i) global[i] = Vec2(form.T1[Eigen::Index(i)], form.F[Eigen::Index(i)]);
+  std::vector<Vec2> slits;
+  for (int j = 0; j < nc; ++j) slits.push_back(Vec2(form.p1[std::size_t(j)], form.c2[std::size_t(j)]));
+  const MapQuality q = map_quality(cloud, grad, global, {}, zero_points, 3 * h, cuts, slits);
+  double sigma = 0;
+  {
+    double sum = 0;
+    std::size_t cnt = 0;
+    for (double l : q.lambda)
+      if (l > 0 && std::isfinite(l)) sum += l, ++cnt;
+    require(cnt > 0, "patches: the map is degenerate everywhere (all Jacobians vanish)");
+    sigma = sum / double(cnt);  // θ scaled by σ: mean λ = 1
+  }
+
+  // === 3. Intervals between critical levels, cylinders = connected pieces of each.
+  // Circular θ2: u = θ2 − (lowest level) mod 1, the m levels cut the circle into m intervals. Real θ2:
+  // u = θ2, the m levels cut the line into m + 1 intervals (the outer ones end at rims).
+  const int m = int(form.levels.size());
+  require(m >= 1, "patches: the form has no critical level (no zeros)");
+  const double base = form.circular ? form.levels.front() : 0.0;
+  std::vector<double> edges;  // interior interval boundaries in u, increasing
+  for (int k = form.circular ? 1 : 0; k < m; ++k)
+    edges.push_back(form.circular ? frac(form.levels[std::size_t(k)] - base) : form.levels[std::size_t(k)]);
+  const int intervals = form.circular ? m : m + 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto interval_lo = [&](int k) { return k == 0 ? (form.circular ? 0.0 : -inf) : edges[std::size_t(k - 1)]; };
+  auto interval_hi = [&](int k) { return k == intervals - 1 ? (form.circular ? 1.0 : inf) : edges[std::size_t(k)]; };
+  auto above = [&](int k) { return form.circular ? (k + 1) % m : k + 1; };
+  std::vector<double> u(n);
+  std::vector<int> interval(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = form.circular ? frac(form.F[Eigen::Index(i)] - base) : form.F[Eigen::Index(i)];
+    interval[i] = int(std::upper_bound(edges.begin(), edges.end(), u[i]) - edges.begin());
+  }
+  const int kg = std::min(options.graph_k, grad.k());
+  std::vector<std::vector<int>> adj(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int* nb = grad.neighbours_of(int(i));
+    for (int a = 0; a < kg; ++a) {
+      adj[i].push_back(nb[a]);
+      adj[std::size_t(nb[a])].push_back(int(i));
+    }
+  }
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  auto same_piece = [&](int i, int j) {
+    return interval[std::size_t(i)] == interval[std::size_t(j)] &&
+           (!form.circular || std::abs(u[std::size_t(i)] - u[std::size_t(j)]) < 0.5);
+  };
+  // Points next to a zero are left out of the connectivity: a neighbour pair there can join two pieces
+  // across the saddle (opposite sectors of the same level range). They join the piece of their nearest
+  // labelled neighbour afterwards.
+  std::vector<char> near_zero(n, 0);
+  for (int z : zero_points)
+    for (int i : cloud.tree().radius(x[std::size_t(z)], 2 * h)) near_zero[std::size_t(i)] = 1;
+  std::vector<int> label(n, -1);
+  int pieces = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (label[s] >= 0 || near_zero[s]) continue;
+    std::queue<int> queue;
+    queue.push(int(s));
+    label[s] = pieces;
+    while (!queue.empty()) {
+      const int i = queue.front();
+      queue.pop();
+      for (int j : adj[std::size_t(i)])
+        if (label[std::size_t(j)] < 0 && !near_zero[std::size_t(j)] && same_piece(i, j)) {
+          label[std::size_t(j)] = pieces;
+          queue.push(j);
+        }
+    }
+    ++pieces;
+  }
+  std::vector<int> parent(n, -1);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (label[i] >= 0) continue;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int j : adj[i])
+        if (label[std::size_t(j)] >= 0 && same_piece(int(i), j) && (x[std::size_t(j)] - x[i]).norm() < best_d) {
+          best_d = (x[std::size_t(j)] - x[i]).norm();
+          parent[i] = j;
+        }
+      if (parent[i] >= 0) {
+        label[i] = label[std::size_t(parent[i])];
+        changed = true;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    require(label[i] >= 0, "patches: the point at " + where(x[i]) + " next to a zero joins no cylinder");
+  const std::size_t np_ = std::size_t(pieces);
+  std::vector<int> count(np_, 0), piece_interval(np_, 0);
+  for (std::size_t i = 0; i < n; ++i) ++count[std::size_t(label[i])], piece_interval[std::size_t(label[i])] = interval[i];
+
+  // === 4. θ1 on each cylinder: unwrapped along a spanning tree, wrapped at one value (the ω2 slice).
+  auto jumps = [&](int i, int j) {
+    Eigen::VectorXi v(nc);
+    for (int c = 0; c < nc; ++c) v[c] = cuts[std::size_t(c)].jump(i, j);
+    return v;
+  };
+  Eigen::VectorXd P1(nc), C2(nc);
+  for (int c = 0; c < nc; ++c) P1[c] = form.p1[std::size_t(c)], C2[c] = form.c2[std::size_t(c)];
+  // A neighbour pair whose cut labels explain the difference of the global θ1 and θ2: the labels can be
+  // inconsistent in a few places (where a loop's band folds, e.g. where the loop was closed), and an edge
+  // there would count a cut crossing that is not one. Those pairs are left out of the spanning trees and
+  // the cycle classes (the interval membership and the seams do not read labels).
+  double w_median = 0;
+  {
+    std::vector<double> mag(n);
+    for (std::size_t i = 0; i < n; ++i) mag[i] = w1[i].norm();
+    std::nth_element(mag.begin(), mag.begin() + std::ptrdiff_t(n / 2), mag.end());
+    w_median = mag[n / 2];
+  }
+  auto consistent = [&](int i, int j) {
+    const Eigen::VectorXd J = jumps(i, j).cast<double>();
+    const Vec3 dx = x[std::size_t(j)] - x[std::size_t(i)];
+    const double d1 = form.T1[j] - form.T1[i] - J.dot(P1) - 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(dx);
+    const double d2 = form.F[j] - form.F[i] - J.dot(C2) - 0.5 * (form.w2[std::size_t(i)] + form.w2[std::size_t(j)]).dot(dx);
+    const double tol = 0.5 * h * (0.5 * (w1[std::size_t(i)].norm() + w1[std::size_t(j)].norm()) + 1e-3 * w_median);
+    return std::abs(d1) < tol && std::abs(d2) < tol;
+  };
+  std::vector<Eigen::VectorXi> N(n);
+  std::vector<double> T(n, 0);
+  std::vector<int> root(np_, -1);
+  for (std::size_t s = 0; s < n; ++s) {
+    const int k = label[s];
+    if (root[std::size_t(k)] >= 0 || near_zero[s]) continue;
+    root[std::size_t(k)] = int(s);
+    N[s] = Eigen::VectorXi::Zero(nc);
+    T[s] = form.T1[Eigen::Index(s)];
+    std::queue<int> queue;
+    queue.push(int(s));
+    while (!queue.empty()) {
+      const int i = queue.front();
+      queue.pop();
+      for (int j : adj[std::size_t(i)]) {
+        if (label[std::size_t(j)] != k || N[std::size_t(j)].size() || near_zero[std::size_t(j)] || !same_piece(i, j) ||
+            !consistent(i, j))
+          continue;
+        N[std::size_t(j)] = N[std::size_t(i)] + jumps(i, j);
+        T[std::size_t(j)] = form.T1[Eigen::Index(j)] - N[std::size_t(j)].cast<double>().dot(P1);
+        queue.push(j);
+      }
+    }
+  }
+  // Points the trees did not reach (next to a zero, or behind inconsistent labels): θ1 from a reached
+  // neighbour of the same piece plus the local increment ∫ω1 (midpoint rule), no labels involved.
+  std::vector<char> in_tree(n, 0);
+  for (std::size_t i = 0; i < n; ++i) in_tree[i] = N[i].size() == nc;
+  {
+    std::queue<int> queue;
+    for (std::size_t i = 0; i < n; ++i)
+      if (in_tree[i]) queue.push(int(i));
+    while (!queue.empty()) {
+      const int i = queue.front();
+      queue.pop();
+      for (int j : adj[std::size_t(i)]) {
+        if (N[std::size_t(j)].size() || label[std::size_t(j)] != label[std::size_t(i)] || !same_piece(i, j)) continue;
+        N[std::size_t(j)] = N[std::size_t(i)];
+        T[std::size_t(j)] = T[std::size_t(i)] + 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[std::size_t(i)]);
+        queue.push(j);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    require(N[i].size() == nc, "patches: the cylinder of the point at " + where(x[i]) + " is not connected");
+  // The period of each cylinder: the mismatch T_i + ∫_i^j ω1 − T_j on the neighbour pairs that close a
+  // cycle around it (0 on contractible cycles, ±P on the level circles). Measured without labels, then
+  // snapped to the integer combination of the global periods it is (with zero θ2 period: a level curve).
+  std::vector<std::vector<double>> closing(np_);
+  const double small = 10 * h * w_median;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j : adj[i]) {
+      if (label[std::size_t(j)] != label[i] || !same_piece(int(i), j)) continue;
+      const double mis = T[i] + 0.5 * (w1[i] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[i]) - T[std::size_t(j)];
+      if (std::abs(mis) > small) closing[std::size_t(label[i])].push_back(std::abs(mis));
+    }
+  std::vector<Eigen::VectorXi> combos;
+  {
+    Eigen::VectorXi c = Eigen::VectorXi::Constant(nc, -1);
+    for (;;) {
+      if (!c.isZero() && std::abs(c.cast<double>().dot(C2)) < 0.5) combos.push_back(c);
+      int j = 0;
+      while (j < nc && c[j] == 1) c[j++] = -1;
+      if (j == nc) break;
+      ++c[j];
+    }
+  }
+  std::vector<double> period(np_, 0);
+  for (int k = 0; k < pieces; ++k) {
+    const Vec3& at = x[std::size_t(root[std::size_t(k)])];
+    std::vector<double>& m = closing[std::size_t(k)];
+    if (m.empty())
+      throw Error("patches: the piece of " + std::to_string(count[std::size_t(k)]) + " points at " + where(at) +
+                  " between two critical levels of θ2 is not a cylinder (all its closed paths are contractible); the "
+                  "zeros or the levels are inaccurate: resample more densely or use more neighbours");
+    std::nth_element(m.begin(), m.begin() + std::ptrdiff_t(m.size() / 2), m.end());
+    const double est = m[m.size() / 2];
+    int odd = 0;
+    for (double v : m)
+      if (std::abs(v - est * std::round(v / est)) > 0.05 * est) ++odd;
+    if (odd > int(m.size()) / 10)
+      throw Error("patches: the piece of " + std::to_string(count[std::size_t(k)]) + " points at " + where(at) +
+                  " between two critical levels of θ2 is not a cylinder (its closed paths have periods that are not "
+                  "multiples of one); the zeros or the levels are inaccurate: resample more densely or use more "
+                  "neighbours");
+    double P = est, best = 0.02 * est;
+    for (const Eigen::VectorXi& c : combos) {
+      const double v = std::abs(c.cast<double>().dot(P1));
+      if (std::abs(v - est) < best) best = std::abs(v - est), P = v;
+    }
+    if (P == est) log::detail("patches: cylinder period " + std::to_string(est) + " matches no combination of the periods");
+    period[std::size_t(k)] = P;
+  }
+  std::vector<double> start(np_);
+  for (int k = 0; k < pieces; ++k) start[std::size_t(k)] = T[std::size_t(root[std::size_t(k)])];
+  std::vector<Vec2> theta(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = label[i];
+    const double P = period[std::size_t(k)], s = start[std::size_t(k)];
+    theta[i] = Vec2(s + P * frac((T[i] - s) / P), u[i]);
+  }
+
+  // The θ2 sides of each piece: the critical levels that bound its interval, except where the piece ends
+  // at a rim (a boundary loop, a level curve of θ2 in the genus-0 case): a free side at the rim's value.
+  std::vector<double> bottom(np_), top(np_);
+  std::vector<char> rim_bottom(np_, 0), rim_top(np_, 0);
+  {
+    std::vector<double> umin(np_, inf), umax(np_, -inf), rmin(np_, inf), rmax(np_, -inf);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = std::size_t(label[i]);
+      umin[k] = std::min(umin[k], u[i]);
+      umax[k] = std::max(umax[k], u[i]);
+      if (on_rim(i)) rmin[k] = std::min(rmin[k], u[i]), rmax[k] = std::max(rmax[k], u[i]);
+    }
+    for (std::size_t k = 0; k < np_; ++k) {
+      const int I = piece_interval[k];
+      // A rim is a level curve of θ2 (Dirichlet values): it bounds the piece on the side its value is
+      // nearer to (interior values may overshoot it slightly: the cotan operator has no maximum principle).
+      if (rmin[k] <= rmax[k]) {
+        rim_bottom[k] = rmin[k] - umin[k] < umax[k] - rmax[k];
+        rim_top[k] = !rim_bottom[k];
+      }
+      bottom[k] = rim_bottom[k] ? umin[k] : interval_lo(I);
+      top[k] = rim_top[k] ? umax[k] : interval_hi(I);
+      if (!std::isfinite(bottom[k]) || !std::isfinite(top[k]))
+        throw Error("patches: the piece of " + std::to_string(count[k]) + " points at " +
+                    where(x[std::size_t(root[k])]) + " beyond the outermost critical level of θ2 does not end at a "
+                    "boundary loop; the zeros are inaccurate: resample more densely or use more neighbours");
+    }
+  }
+
+  // === 5. Seams: θ1 sides of each cylinder to each other; top sides to the bottoms of the pieces above.
+  std::vector<std::vector<Crossing>> crossings(np_);
+  for (std::size_t a = 0; a < n; ++a)
+    for (int b : adj[a]) {
+      int i = int(a), j = b;
+      if (same_piece(i, j)) continue;
+      const Vec3 dx = x[std::size_t(j)] - x[std::size_t(i)];
+      Vec2 inc(0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(dx), 0.5 * (form.w2[std::size_t(i)] + form.w2[std::size_t(j)]).dot(dx));
+      if (inc.y() < 0) std::swap(i, j), inc = -inc;
+      const int ki = interval[std::size_t(i)], kj = interval[std::size_t(j)];
+      if (kj != above(ki)) continue;  // jumps over a whole interval (a thin one): no side of A meets B here
+      if (rim_top[std::size_t(label[std::size_t(i)])] || rim_bottom[std::size_t(label[std::size_t(j)])]) continue;
+      Crossing cr;
+      cr.along = theta[std::size_t(i)].x();
+      cr.to = label[std::size_t(j)];
+      cr.t1 = theta[std::size_t(j)].x() - theta[std::size_t(i)].x() - inc.x();
+      crossings[std::size_t(label[std::size_t(i)])].push_back(cr);
+    }
+  // In θ1 units (before scaling) a translation error of about one spacing: tolerance 3 spacings.
+  const double tol = 3 * h / sigma;
+  std::vector<Seam> seams;
+  for (int A = 0; A < pieces; ++A) {
+    const double lo = start[std::size_t(A)], hi = lo + period[std::size_t(A)];
+    {
+      Seam s;  // the slice: θ1 min side ↔ θ1 max side
+      s.patch_a = s.patch_b = A;
+      s.side_a = 0;
+      s.side_b = 1;
+      s.translation = Vec2(period[std::size_t(A)], 0);
+      s.from = bottom[std::size_t(A)];
+      s.to = top[std::size_t(A)];
+      seams.push_back(s);
+    }
+    if (rim_top[std::size_t(A)]) continue;  // a free side
+    auto& cr = crossings[std::size_t(A)];
+    std::sort(cr.begin(), cr.end(), [](const Crossing& p, const Crossing& q) { return p.along < q.along; });
+    struct Run {
+      int to;
+      std::vector<double> t1;
+      double first, last;
+    };
+    std::vector<Run> runs;
+    for (const Crossing& c : cr) {
+      if (runs.empty() || runs.back().to != c.to || std::abs(c.t1 - runs.back().t1.back()) > tol)
+        runs.push_back({c.to, {}, c.along, c.along});
+      runs.back().t1.push_back(c.t1);
+      runs.back().last = c.along;
+    }
+    // Runs of fewer than 3 pairs are contacts at a zero's image (a corner) or noise; then equal
+    // neighbours rejoin.
+    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const Run& r) { return r.t1.size() < 3; }), runs.end());
+    // A short run between two runs of the same neighbour and translation is the two alternating where
+    // the pairs straddle a zero's image (measured: 0.2 spacing long): fold it into them.
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t r = 1; r + 1 < runs.size(); ++r) {
+        const Run &a = runs[r - 1], &b = runs[r + 1];
+        if (a.to != b.to || std::abs(a.t1.back() - b.t1.front()) > tol || runs[r].last - runs[r].first > tol) continue;
+        runs.erase(runs.begin() + std::ptrdiff_t(r));
+        changed = true;
+        break;
+      }
+    }
+    std::vector<Run> merged;
+    for (Run& r : runs) {
+      if (!merged.empty() && merged.back().to == r.to && std::abs(merged.back().t1.back() - r.t1.front()) <= tol) {
+        merged.back().t1.insert(merged.back().t1.end(), r.t1.begin(), r.t1.end());
+        merged.back().last = r.last;
+      } else {
+        merged.push_back(std::move(r));
+      }
+    }
+    if (merged.empty())
+      throw Error("patches: no neighbour pair crosses the top side of the cylinder at " +
+                  where(x[std::size_t(root[std::size_t(A)])]) + "; its seams cannot be measured");
+    for (std::size_t r = 0; r < merged.size(); ++r) {
+      std::vector<double>& t = merged[r].t1;
+      std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(t.size() / 2), t.end());
+      Seam s;
+      s.patch_a = A;
+      s.side_a = 3;
+      s.patch_b = merged[r].to;
+      s.side_b = 2;
+      s.translation = Vec2(t[t.size() / 2], bottom[std::size_t(s.patch_b)] - top[std::size_t(A)]);
+      s.from = r == 0 ? lo : 0.5 * (merged[r - 1].last + merged[r].first);
+      s.to = r + 1 == merged.size() ? hi : 0.5 * (merged[r].last + merged[r + 1].first);
+      seams.push_back(s);
+    }
+  }
+
+  // === 6. Layout: the rectangles apart in the plane (each patch's θ is only defined up to a translation;
+  // the seams carry the offsets). The intervals are stacked along θ2, the pieces of one interval side by
+  // side along θ1, a gap of 5 % of the longest period between any two.
+  std::vector<Vec2> offset(np_, Vec2::Zero());
+  {
+    double longest = 0;
+    for (double P : period) longest = std::max(longest, P);
+    const double gap = 0.05 * longest;
+    double cursor_y = 0;
+    for (int I = 0; I < intervals; ++I) {
+      double lo_y = inf, hi_y = -inf, cursor_x = 0;
+      for (int k = 0; k < pieces; ++k)
+        if (piece_interval[std::size_t(k)] == I) lo_y = std::min(lo_y, bottom[std::size_t(k)]), hi_y = std::max(hi_y, top[std::size_t(k)]);
+      if (!(lo_y < hi_y)) continue;
+      for (int k = 0; k < pieces; ++k) {
+        if (piece_interval[std::size_t(k)] != I) continue;
+        offset[std::size_t(k)] = Vec2(cursor_x - start[std::size_t(k)], cursor_y - lo_y);
+        cursor_x += period[std::size_t(k)] + gap;
+      }
+      cursor_y += hi_y - lo_y + gap;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) theta[i] += offset[std::size_t(label[i])];
+  for (Seam& s : seams) {
+    const Vec2 oa = offset[std::size_t(s.patch_a)], ob = offset[std::size_t(s.patch_b)];
+    s.translation += ob - oa;  // θ_b + o_b = (θ_a + o_a) + t + o_b − o_a
+    const double along = s.side_a >= 2 ? oa.x() : oa.y();
+    s.from += along;
+    s.to += along;
+  }
+
+  // === 7. Output, scaled by σ (mean λ = 1).
+  // λ → ∞ at a zero (ds = λ|dθ|, |dθ| = |ω| ds); the least-squares Jacobian within a few spacings of it
+  // measures the stencil, not the map (the same points are left out of the distortion). Capped there at
+  // the largest λ on the ring just outside: the shell's quadtree refines by the largest λ of a bin, and the
+  // zero's own estimate (25 × the typical λ on the 10,000-point double torus) refined its cell below the
+  // points' spacing in θ: at 1,600 nodes a node there had one cloud point in its support, with weight zero
+  // ("node 195 influences no cloud point").
+  std::vector<double> lambda = q.lambda;
+  for (int z : zero_points) {
+    const Vec3& at = x[std::size_t(z)];
+    double cap = 0;
+    for (int i : cloud.tree().radius(at, 4.5 * h))
+      if ((x[std::size_t(i)] - at).norm() >= 3 * h) cap = std::max(cap, q.lambda[std::size_t(i)]);
+    if (cap > 0)
+      for (int i : cloud.tree().radius(at, 3 * h)) lambda[std::size_t(i)] = std::min(lambda[std::size_t(i)], cap);
+  }
+  out.theta.resize(n);
+  out.patch = label;
+  out.lambda.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.theta[i] = sigma * theta[i];
+    out.lambda[i] = lambda[i] / sigma;
+  }
+  out.distortion = q.distortion;
+  out.distortion_mean = q.mean;
+  out.distortion_p95 = q.p95;
+  out.distortion_max = q.max;
+  out.patches.assign(np_, Patch{});
+  for (int k = 0; k < pieces; ++k) {
+    Patch& p = out.patches[std::size_t(k)];
+    p.kind = "cylinder";
+    const Vec2 o = offset[std::size_t(k)];
+    p.domain = Eigen::AlignedBox2d(sigma * (o + Vec2(start[std::size_t(k)], bottom[std::size_t(k)])),
+                                   sigma * (o + Vec2(start[std::size_t(k)] + period[std::size_t(k)], top[std::size_t(k)])));
+  }
+  for (std::size_t i = 0; i < n; ++i) out.patches[std::size_t(label[i])].points.push_back(int(i));
+  for (Seam& s : seams) {
+    s.translation *= sigma;
+    s.from *= sigma;
+    s.to *= sigma;
+  }
+  out.seams = std::move(seams);
+  out.zeros = zero_points;
+  out.omega1.resize(n);
+  out.omega2.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.omega1[i] = sigma * w1[i], out.omega2[i] = sigma * form.w2[i];
+  log::detail("patches: " + std::to_string(pieces) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
+              std::to_string(m) + " critical levels");
+  return sigma;
+}
+
 }  // namespace
 
 void decompose_into_patches(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
                             const HomologyBasis& hb, const PatchOptions& options, const HarmonicOptions& solver_options,
                             Parameterization& out) {
-  log::ScopedTimer timer("patch decomposition");
+  log::ScopedTimer timer("patch decomposition (genus >= 2)");
   const int g = hb.genus, g2 = 2 * g;
   const std::size_t n = cloud.size();
   require(g >= 2, "patches: the decomposition into cylinders is for closed surfaces of genus >= 2");
@@ -187,362 +650,86 @@ void decompose_into_patches(const pointcloud::Cloud& cloud, const Laplacian& lap
                 "): the harmonic forms are not co-closed, most likely because two strands of a homology loop run "
                 "closer than the cut band and its labels conflict; resample more densely or use fewer operator "
                 "neighbours");
-  const Form& form = best;
-  const int m = int(form.levels.size());
-  const std::vector<double>& p1 = I1.periods;
-
-  // Conformal factor and distortion of the multivalued map (θ1, θ2) with the cuts' jumps as slits:
-  // the same Jacobians as the patches' (they differ from it by translations only).
-  std::vector<Vec2> global(n);
-  for (std::size_t i = 0; i < n; ++i) global[i] = Vec2(I1.theta[Eigen::Index(i)], form.F[Eigen::Index(i)]);
-  std::vector<Vec2> slits;
-  for (int j = 0; j < g2; ++j) slits.push_back(Vec2(p1[std::size_t(j)], double(form.c[std::size_t(j)])));
-  std::vector<int> zero_points;
-  for (const ZeroPoint& z : form.zeros.zeros) zero_points.push_back(z.point);
-  const MapQuality q = map_quality(cloud, grad, global, {}, zero_points, 3 * h, hb.cuts, slits);
-  double sigma = 0;
-  {
-    double sum = 0;
-    std::size_t cnt = 0;
-    for (double l : q.lambda)
-      if (l > 0 && std::isfinite(l)) sum += l, ++cnt;
-    require(cnt > 0, "patches: the map is degenerate everywhere (all Jacobians vanish)");
-    sigma = sum / double(cnt);  // θ scaled by σ: mean λ = 1
-  }
-
-  // === 3. Intervals between critical levels, cylinders = connected pieces of each.
-  const double base = form.levels.front();
-  std::vector<double> lv(std::size_t(m) + 1);
-  for (int k = 0; k < m; ++k) lv[std::size_t(k)] = frac(form.levels[std::size_t(k)] - base);
-  lv[std::size_t(m)] = 1;
-  std::vector<double> u(n);
-  std::vector<int> interval(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    u[i] = frac(form.F[Eigen::Index(i)] - base);
-    interval[i] = int(std::upper_bound(lv.begin(), lv.end() - 1, u[i]) - lv.begin()) - 1;
-  }
-  const int kg = std::min(options.graph_k, grad.k());
-  std::vector<std::vector<int>> adj(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int* nb = grad.neighbours_of(int(i));
-    for (int a = 0; a < kg; ++a) {
-      adj[i].push_back(nb[a]);
-      adj[std::size_t(nb[a])].push_back(int(i));
-    }
-  }
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
-  auto same_piece = [&](int i, int j) {
-    return interval[std::size_t(i)] == interval[std::size_t(j)] && std::abs(u[std::size_t(i)] - u[std::size_t(j)]) < 0.5;
-  };
-  // Points next to a zero are left out of the connectivity: a neighbour pair there can join two pieces
-  // across the saddle (opposite sectors of the same level range). They join the piece of their nearest
-  // labelled neighbour afterwards.
-  std::vector<char> near_zero(n, 0);
-  for (int z : zero_points)
-    for (int i : cloud.tree().radius(x[std::size_t(z)], 2 * h)) near_zero[std::size_t(i)] = 1;
-  std::vector<int> label(n, -1);
-  int pieces = 0;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (label[s] >= 0 || near_zero[s]) continue;
-    std::queue<int> queue;
-    queue.push(int(s));
-    label[s] = pieces;
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop();
-      for (int j : adj[std::size_t(i)])
-        if (label[std::size_t(j)] < 0 && !near_zero[std::size_t(j)] && same_piece(i, j)) {
-          label[std::size_t(j)] = pieces;
-          queue.push(j);
-        }
-    }
-    ++pieces;
-  }
-  std::vector<int> parent(n, -1);
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (label[i] >= 0) continue;
-      double best_d = std::numeric_limits<double>::infinity();
-      for (int j : adj[i])
-        if (label[std::size_t(j)] >= 0 && same_piece(int(i), j) && (x[std::size_t(j)] - x[i]).norm() < best_d) {
-          best_d = (x[std::size_t(j)] - x[i]).norm();
-          parent[i] = j;
-        }
-      if (parent[i] >= 0) {
-        label[i] = label[std::size_t(parent[i])];
-        changed = true;
-      }
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    require(label[i] >= 0, "patches: the point at " + where(x[i]) + " next to a zero joins no cylinder");
-  const std::size_t np_ = std::size_t(pieces);
-  std::vector<int> count(np_, 0), piece_interval(np_, 0);
-  for (std::size_t i = 0; i < n; ++i) ++count[std::size_t(label[i])], piece_interval[std::size_t(label[i])] = interval[i];
-
-  // === 4. θ1 on each cylinder: unwrapped along a spanning tree, wrapped at one value (the ω2 slice).
-  auto jumps = [&](int i, int j) {
-    Eigen::VectorXi v(g2);
-    for (int c = 0; c < g2; ++c) v[c] = hb.cuts[std::size_t(c)].jump(i, j);
-    return v;
-  };
-  Eigen::VectorXd P1(g2), C2(g2);
-  for (int c = 0; c < g2; ++c) P1[c] = p1[std::size_t(c)], C2[c] = double(form.c[std::size_t(c)]);
-  // A neighbour pair whose cut labels explain the difference of the global θ1 and θ2: the labels can be
-  // inconsistent in a few places (where a loop's band folds, e.g. where the loop was closed), and an edge
-  // there would count a cut crossing that is not one. Those pairs are left out of the spanning trees and
-  // the cycle classes (the interval membership and the seams do not read labels).
-  double w_median = 0;
-  {
-    std::vector<double> mag(n);
-    for (std::size_t i = 0; i < n; ++i) mag[i] = w1[i].norm();
-    std::nth_element(mag.begin(), mag.begin() + std::ptrdiff_t(n / 2), mag.end());
-    w_median = mag[n / 2];
-  }
-  auto consistent = [&](int i, int j) {
-    const Eigen::VectorXd J = jumps(i, j).cast<double>();
-    const Vec3 dx = x[std::size_t(j)] - x[std::size_t(i)];
-    const double d1 = I1.theta[j] - I1.theta[i] - J.dot(P1) - 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(dx);
-    const double d2 = form.F[j] - form.F[i] - J.dot(C2) - 0.5 * (form.w2[std::size_t(i)] + form.w2[std::size_t(j)]).dot(dx);
-    const double tol = 0.5 * h * (0.5 * (w1[std::size_t(i)].norm() + w1[std::size_t(j)].norm()) + 1e-3 * w_median);
-    return std::abs(d1) < tol && std::abs(d2) < tol;
-  };
-  std::vector<Eigen::VectorXi> N(n);
-  std::vector<double> T(n, 0);
-  std::vector<int> root(np_, -1);
-  for (std::size_t s = 0; s < n; ++s) {
-    const int k = label[s];
-    if (root[std::size_t(k)] >= 0 || near_zero[s]) continue;
-    root[std::size_t(k)] = int(s);
-    N[s] = Eigen::VectorXi::Zero(g2);
-    T[s] = I1.theta[Eigen::Index(s)];
-    std::queue<int> queue;
-    queue.push(int(s));
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop();
-      for (int j : adj[std::size_t(i)]) {
-        if (label[std::size_t(j)] != k || N[std::size_t(j)].size() || near_zero[std::size_t(j)] || !same_piece(i, j) ||
-            !consistent(i, j))
-          continue;
-        N[std::size_t(j)] = N[std::size_t(i)] + jumps(i, j);
-        T[std::size_t(j)] = I1.theta[Eigen::Index(j)] - N[std::size_t(j)].cast<double>().dot(P1);
-        queue.push(j);
-      }
-    }
-  }
-  // Points the trees did not reach (next to a zero, or behind inconsistent labels): θ1 from a reached
-  // neighbour of the same piece plus the local increment ∫ω1 (midpoint rule), no labels involved.
-  std::vector<char> in_tree(n, 0);
-  for (std::size_t i = 0; i < n; ++i) in_tree[i] = N[i].size() == g2;
-  {
-    std::queue<int> queue;
-    for (std::size_t i = 0; i < n; ++i)
-      if (in_tree[i]) queue.push(int(i));
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop();
-      for (int j : adj[std::size_t(i)]) {
-        if (N[std::size_t(j)].size() || label[std::size_t(j)] != label[std::size_t(i)] || !same_piece(i, j)) continue;
-        N[std::size_t(j)] = N[std::size_t(i)];
-        T[std::size_t(j)] = T[std::size_t(i)] + 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[std::size_t(i)]);
-        queue.push(j);
-      }
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    require(N[i].size() == g2, "patches: the cylinder of the point at " + where(x[i]) + " is not connected");
-  // The period of each cylinder: the mismatch T_i + ∫_i^j ω1 − T_j on the neighbour pairs that close a
-  // cycle around it (0 on contractible cycles, ±P on the level circles). Measured without labels, then
-  // snapped to the integer combination of the global periods it is (with zero θ2 period: a level curve).
-  std::vector<std::vector<double>> closing(np_);
-  const double small = 10 * h * w_median;
-  for (std::size_t i = 0; i < n; ++i)
-    for (int j : adj[i]) {
-      if (label[std::size_t(j)] != label[i] || !same_piece(int(i), j)) continue;
-      const double mis = T[i] + 0.5 * (w1[i] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[i]) - T[std::size_t(j)];
-      if (std::abs(mis) > small) closing[std::size_t(label[i])].push_back(std::abs(mis));
-    }
-  std::vector<Eigen::VectorXi> combos;
-  {
-    Eigen::VectorXi c = Eigen::VectorXi::Constant(g2, -1);
-    for (;;) {
-      if (!c.isZero() && std::abs(c.cast<double>().dot(C2)) < 0.5) combos.push_back(c);
-      int j = 0;
-      while (j < g2 && c[j] == 1) c[j++] = -1;
-      if (j == g2) break;
-      ++c[j];
-    }
-  }
-  std::vector<double> period(np_, 0);
-  for (int k = 0; k < pieces; ++k) {
-    const Vec3& at = x[std::size_t(root[std::size_t(k)])];
-    std::vector<double>& m = closing[std::size_t(k)];
-    if (m.empty())
-      throw Error("patches: the piece of " + std::to_string(count[std::size_t(k)]) + " points at " + where(at) +
-                  " between two critical levels of θ2 is not a cylinder (all its closed paths are contractible); the "
-                  "zeros or the levels are inaccurate: resample more densely or use more neighbours");
-    std::nth_element(m.begin(), m.begin() + std::ptrdiff_t(m.size() / 2), m.end());
-    const double est = m[m.size() / 2];
-    int odd = 0;
-    for (double v : m)
-      if (std::abs(v - est * std::round(v / est)) > 0.05 * est) ++odd;
-    if (odd > int(m.size()) / 10)
-      throw Error("patches: the piece of " + std::to_string(count[std::size_t(k)]) + " points at " + where(at) +
-                  " between two critical levels of θ2 is not a cylinder (its closed paths have periods that are not "
-                  "multiples of one); the zeros or the levels are inaccurate: resample more densely or use more "
-                  "neighbours");
-    double P = est, best = 0.02 * est;
-    for (const Eigen::VectorXi& c : combos) {
-      const double v = std::abs(c.cast<double>().dot(P1));
-      if (std::abs(v - est) < best) best = std::abs(v - est), P = v;
-    }
-    if (P == est) log::detail("patches: cylinder period " + std::to_string(est) + " matches no combination of the periods");
-    period[std::size_t(k)] = P;
-  }
-  std::vector<double> start(np_);
-  for (int k = 0; k < pieces; ++k) start[std::size_t(k)] = T[std::size_t(root[std::size_t(k)])];
-  std::vector<Vec2> theta(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int k = label[i];
-    const double P = period[std::size_t(k)], s = start[std::size_t(k)];
-    theta[i] = Vec2(s + P * frac((T[i] - s) / P), u[i]);
-  }
-
-  // === 5. Seams: θ1 sides of each cylinder to each other; top sides to the bottoms of the pieces above.
-  std::vector<std::vector<Crossing>> crossings(np_);
-  for (std::size_t a = 0; a < n; ++a)
-    for (int b : adj[a]) {
-      int i = int(a), j = b;
-      if (same_piece(i, j)) continue;
-      const Vec3 dx = x[std::size_t(j)] - x[std::size_t(i)];
-      Vec2 inc(0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(dx), 0.5 * (form.w2[std::size_t(i)] + form.w2[std::size_t(j)]).dot(dx));
-      if (inc.y() < 0) std::swap(i, j), inc = -inc;
-      const int ki = interval[std::size_t(i)], kj = interval[std::size_t(j)];
-      if (kj != (ki + 1) % m) continue;  // jumps over a whole interval (a thin one): no side of A meets B here
-      Crossing cr;
-      cr.along = theta[std::size_t(i)].x();
-      cr.to = label[std::size_t(j)];
-      cr.t1 = theta[std::size_t(j)].x() - theta[std::size_t(i)].x() - inc.x();
-      crossings[std::size_t(label[std::size_t(i)])].push_back(cr);
-    }
-  // In θ1 units (before scaling) a translation error of about one spacing: tolerance 3 spacings.
-  const double tol = 3 * h / sigma;
-  std::vector<Seam> seams;
-  for (int A = 0; A < pieces; ++A) {
-    const double lo = start[std::size_t(A)], hi = lo + period[std::size_t(A)];
-    const double top = lv[std::size_t(piece_interval[std::size_t(A)]) + 1];
-    {
-      Seam s;  // the slice: θ1 min side ↔ θ1 max side
-      s.patch_a = s.patch_b = A;
-      s.side_a = 0;
-      s.side_b = 1;
-      s.translation = Vec2(period[std::size_t(A)], 0);
-      s.from = lv[std::size_t(piece_interval[std::size_t(A)])];
-      s.to = top;
-      seams.push_back(s);
-    }
-    auto& cr = crossings[std::size_t(A)];
-    std::sort(cr.begin(), cr.end(), [](const Crossing& p, const Crossing& q) { return p.along < q.along; });
-    struct Run {
-      int to;
-      std::vector<double> t1;
-      double first, last;
-    };
-    std::vector<Run> runs;
-    for (const Crossing& c : cr) {
-      if (runs.empty() || runs.back().to != c.to || std::abs(c.t1 - runs.back().t1.back()) > tol)
-        runs.push_back({c.to, {}, c.along, c.along});
-      runs.back().t1.push_back(c.t1);
-      runs.back().last = c.along;
-    }
-    // Runs of fewer than 3 pairs are contacts at a zero's image (a corner) or noise; then equal
-    // neighbours rejoin.
-    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const Run& r) { return r.t1.size() < 3; }), runs.end());
-    // A short run between two runs of the same neighbour and translation is the two alternating where
-    // the pairs straddle a zero's image (measured: 0.2 spacing long): fold it into them.
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t r = 1; r + 1 < runs.size(); ++r) {
-        const Run &a = runs[r - 1], &b = runs[r + 1];
-        if (a.to != b.to || std::abs(a.t1.back() - b.t1.front()) > tol || runs[r].last - runs[r].first > tol) continue;
-        runs.erase(runs.begin() + std::ptrdiff_t(r));
-        changed = true;
-        break;
-      }
-    }
-    std::vector<Run> merged;
-    for (Run& r : runs) {
-      if (!merged.empty() && merged.back().to == r.to && std::abs(merged.back().t1.back() - r.t1.front()) <= tol) {
-        merged.back().t1.insert(merged.back().t1.end(), r.t1.begin(), r.t1.end());
-        merged.back().last = r.last;
-      } else {
-        merged.push_back(std::move(r));
-      }
-    }
-    if (merged.empty())
-      throw Error("patches: no neighbour pair crosses the top side of the cylinder at " +
-                  where(x[std::size_t(root[std::size_t(A)])]) + "; its seams cannot be measured");
-    for (std::size_t r = 0; r < merged.size(); ++r) {
-      std::vector<double>& t = merged[r].t1;
-      std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(t.size() / 2), t.end());
-      Seam s;
-      s.patch_a = A;
-      s.side_a = 3;
-      s.patch_b = merged[r].to;
-      s.side_b = 2;
-      const double bottom_b = lv[std::size_t(piece_interval[std::size_t(s.patch_b)])];
-      s.translation = Vec2(t[t.size() / 2], bottom_b - top);
-      s.from = r == 0 ? lo : 0.5 * (merged[r - 1].last + merged[r].first);
-      s.to = r + 1 == merged.size() ? hi : 0.5 * (merged[r].last + merged[r + 1].first);
-      seams.push_back(s);
-    }
-  }
-
-  // === 6. Output, scaled by σ (mean λ = 1).
-  out.theta.resize(n);
-  out.patch = label;
-  out.lambda.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    out.theta[i] = sigma * theta[i];
-    out.lambda[i] = q.lambda[i] / sigma;
-  }
-  out.distortion = q.distortion;
-  out.distortion_mean = q.mean;
-  out.distortion_p95 = q.p95;
-  out.distortion_max = q.max;
-  out.patches.assign(np_, Patch{});
-  for (int k = 0; k < pieces; ++k) {
-    Patch& p = out.patches[std::size_t(k)];
-    p.kind = "cylinder";
-    const double lo2 = lv[std::size_t(piece_interval[std::size_t(k)])], hi2 = lv[std::size_t(piece_interval[std::size_t(k)]) + 1];
-    p.domain = Eigen::AlignedBox2d(sigma * Vec2(start[std::size_t(k)], lo2),
-                                   sigma * Vec2(start[std::size_t(k)] + period[std::size_t(k)], hi2));
-  }
-  for (std::size_t i = 0; i < n; ++i) out.patches[std::size_t(label[i])].points.push_back(int(i));
-  for (Seam& s : seams) {
-    s.translation *= sigma;
-    s.from *= sigma;
-    s.to *= sigma;
-  }
-  out.seams = std::move(seams);
-  out.zeros = zero_points;
-  out.omega1.resize(n);
-  out.omega2.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.omega1[i] = sigma * w1[i], out.omega2[i] = sigma * form.w2[i];
+  LevelForm level;
+  level.F = best.F;
+  level.circular = true;
+  level.w1 = std::move(w1);
+  level.w2 = best.w2;
+  level.T1 = I1.theta;
+  level.p1 = I1.periods;
+  for (int c : best.c) level.c2.push_back(double(c));
+  for (const ZeroPoint& z : best.zeros.zeros) level.zeros.push_back(z.point);
+  level.levels = best.levels;
+  const double sigma = cut_into_cylinders(cloud, grad, hb.cuts, level, options, out);
   // Periods of ω on the loops: ∮_{γ_i} (Σ_j p_j ω_j) = Σ_j I_ij p_j.
   out.periods.clear();
   const Eigen::MatrixXd I = hb.intersection.cast<double>();
+  Eigen::VectorXd P1(g2), C2(g2);
+  for (int c = 0; c < g2; ++c) P1[c] = I1.periods[std::size_t(c)], C2[c] = double(best.c[std::size_t(c)]);
   for (int i = 0; i < g2; ++i) out.periods.push_back({sigma * I.row(i).dot(P1), sigma * I.row(i).dot(C2)});
   out.basis = hb.forms;
-  out.combination.assign(p1.begin(), p1.end());  // ω1 = Σ p_j ω_j: the form with the same periods
+  out.combination.assign(I1.periods.begin(), I1.periods.end());  // ω1 = Σ p_j ω_j: the form with the same periods
   for (double& c : out.combination) c *= sigma;
-  timer.set_extra(std::to_string(pieces) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
-                  std::to_string(m) + " critical levels");
+  timer.set_extra(std::to_string(out.patches.size()) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
+                  std::to_string(level.levels.size()) + " critical levels");
+}
+
+void decompose_boundary_forms(const pointcloud::Cloud& cloud, const GradientOperator& grad, const FormsChart& fc,
+                              const std::vector<std::vector<int>>& loops, const PatchOptions& options,
+                              Parameterization& out) {
+  log::ScopedTimer timer("patch decomposition (genus 0)");
+  const std::size_t n = cloud.size(), b = loops.size();
+  require(b >= 3, "patches: the genus-0 decomposition is for surfaces with at least 3 boundary loops");
+  require(fc.chart.theta.size() == n && fc.slit_cuts.size() == b - 1 && fc.slits.size() == b - 1,
+          "patches: the boundary-forms chart does not match the cloud");
+  const Chart& ch = fc.chart;
+  // The zeros of ω: 2g − 2 + b = b − 2 with multiplicity (saddles of the combined boundary function).
+  if (ch.zeros.size() != b - 2)
+    throw Error("patches: the combined boundary form has " + std::to_string(ch.zeros.size()) +
+                " zeros found by index, a genus-0 surface with " + std::to_string(b) + " boundaries has " +
+                std::to_string(b - 2) + " (2g - 2 + b); a zero closer to a boundary than its ring is not detected. "
+                "Cut the holes farther apart or give other combine coefficients");
+  LevelForm level;
+  level.circular = false;
+  level.F.resize(Eigen::Index(n));
+  level.T1.resize(Eigen::Index(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    level.F[Eigen::Index(i)] = ch.theta[i].x();    // the boundary function: θ2 of the patches
+    level.T1[Eigen::Index(i)] = -ch.theta[i].y();  // its conjugate, negated: θ1 (orientation kept)
+  }
+  level.w2 = ch.omega1;
+  level.w1.resize(n);
+  for (std::size_t i = 0; i < n; ++i) level.w1[i] = -ch.omega2[i];  // ω1 = −*ω2
+  for (const Vec2& s : fc.slits) level.p1.push_back(-s.y()), level.c2.push_back(s.x());
+  double lo = level.F.minCoeff(), hi = level.F.maxCoeff();
+  const double range = hi - lo;
+  require(range > 0, "patches: the combined boundary function is constant");
+  std::vector<double> v;
+  for (int z : ch.zeros) {
+    if (std::find(level.zeros.begin(), level.zeros.end(), z) == level.zeros.end()) level.zeros.push_back(z);
+    v.push_back(level.F[z]);
+  }
+  std::sort(v.begin(), v.end());
+  for (double l : v)
+    if (level.levels.empty() || l - level.levels.back() >= options.same_level * range) level.levels.push_back(l);
+  for (std::size_t k = 1; k < level.levels.size(); ++k)
+    if (level.levels[k] - level.levels[k - 1] < options.min_gap * range)
+      throw Error("patches: two critical levels of the boundary function are " +
+                  std::to_string((level.levels[k] - level.levels[k - 1]) / range) + " of its range apart (min_gap " +
+                  std::to_string(options.min_gap) + "): the cylinder between them would be too thin; give other "
+                  "combine coefficients");
+  level.rim.assign(n, 0);
+  for (const auto& loop : loops)
+    for (int i : loop) level.rim[std::size_t(i)] = 1;
+  const double sigma = cut_into_cylinders(cloud, grad, fc.slit_cuts, level, options, out);
+  // ω = ω1 + iω2 around boundary loop l ≥ 1 (the loops the cuts start from): ∮ω1 = −P_l, ∮ω2 = 0 (exact).
+  out.periods.clear();
+  for (const Vec2& s : fc.slits) out.periods.push_back({-sigma * s.y(), sigma * s.x()});
+  out.basis = fc.basis;
+  out.combination = fc.combination;  // ω2 = σ Σ c_k ∇f_k
+  for (double& c : out.combination) c *= sigma;
+  timer.set_extra(std::to_string(out.patches.size()) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
+                  std::to_string(level.levels.size()) + " critical levels");
 }
 
 }  // namespace ps::param

@@ -1,5 +1,6 @@
 #pragma once
-// Genus g >= 2 (closed): the paper's patch decomposition (§3.2 "From 1-form to parameters", steps 1-4).
+// The paper's patch decomposition (§3.2 "From 1-form to parameters", steps 1-4), for closed genus g >= 2
+// and for genus 0 with b >= 3 boundaries (the opened bunny).
 //
 //  1. Choose a holomorphic 1-form ω = (ω1, ω2 = *ω1) and locate its zeros (2g − 2, core/param/zeros.h).
 //  2. Integral curves of ω1 through the zeros slice the surface into cylinders.
@@ -31,8 +32,23 @@
 // a spanning tree of the cylinder's neighbour graph (the cut crossings are counted, so the class of every
 // closing edge is known exactly: all of them must be ± the level circle's class, with zero θ2 period — the
 // check that the piece really is a cylinder of level curves).
+//
+// Genus 0 with b >= 3 boundaries (decompose_boundary_forms): the chosen form is the combination of the
+// b − 1 boundary forms, ω = ∇F + i *∇F with F = Σ c_k f_k (f_k = 1 on loop k, 0 on the others, eq. 1).
+// F is single valued and constant on every boundary loop, so its level curves close: they are the integral
+// curves of ω1 of the form iω = (−*∇F, ∇F), which is what steps 2-4 cut along (the paper's form up to
+// the factor i: its ω1-curves, the gradient lines of F, do not close). θ2 = F (real, no period),
+// θ1 = −(conjugate of F), multivalued around each loop (period = the loop's flux), integrated on the
+// surface cut from each loop to the first (boundary_forms.h). The b − 2 zeros are the saddles of F; the
+// critical level curves through them cut the surface into 2b − 3 cylinders (at distinct levels: the edges
+// of the Reeb graph of F, a tree with b leaves and b − 2 trivalent vertices). For the pair
+// of pants (b = 3, one zero): the figure-eight level curve through the saddle leaves three cylinders, one
+// around each boundary loop, each bounded by its rim (a free side, F = the loop's value) and the figure
+// eight (glued to the other two). Each maps onto a rectangle [s, s + P_k] × [F on the rim, F at the zero]
+// with a slice seam (P_k, 0); the figure-eight sides are glued by translations measured as above.
 #include <vector>
 
+#include "core/param/boundary_forms.h"
 #include "core/param/harmonic.h"
 #include "core/param/homology.h"
 #include "core/param/laplacian.h"
@@ -73,5 +89,15 @@ struct PatchOptions {
 void decompose_into_patches(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
                             const HomologyBasis& hb, const PatchOptions& options, const HarmonicOptions& solver,
                             Parameterization& out);
+
+// Genus 0 with b >= 3 boundary loops: the cylinders of the boundary-forms chart `fc` (boundary_forms_map on
+// the same cloud and loops), cut along the critical level curves of its boundary function through its
+// b − 2 zeros. Same outputs as above; periods are ∮ω around loops 1 .. b − 1, basis the boundary forms,
+// combination their coefficients in ω2 = ∇θ2. Throws ps::Error when the form's zero count is not b − 2
+// (a zero next to a rim escapes the index), when two critical levels nearly coincide (PatchOptions::
+// min_gap, as a fraction of the boundary function's range), or when a piece is not a cylinder.
+void decompose_boundary_forms(const pointcloud::Cloud& cloud, const GradientOperator& grad, const FormsChart& fc,
+                              const std::vector<std::vector<int>>& loops, const PatchOptions& options,
+                              Parameterization& out);
 
 }  // namespace ps::param

@@ -248,7 +248,27 @@ void ShapeFunctions::collect(int patch, const Vec2& theta, std::vector<SupportNo
       both.translation = m2.rotation * m.translation + m2.translation;
       both.lo = -std::numeric_limits<double>::infinity();
       both.hi = std::numeric_limits<double>::infinity();
+      const std::size_t before = out.size();
       gather(m2.to_patch, m2.apply(there), &both, theta, out);
+      // ...but only next to m's own glued interval: a side glued in several intervals with different
+      // translations (the patch decompositions, core/param/patches.h) must not compose m with the
+      // perpendicular seams far from it. Measured on the opened bunny: a point in the middle of one ear
+      // cylinder's interval saw nodes of the other ear cylinder (reference fit error 3.7 % of the size
+      // there at 767 nodes, not shrinking with more nodes). Kept: images whose path crosses m's side line
+      // within a support half width of its interval.
+      const int ac = across_axis(m.side), al = along_axis(m.side);
+      const double line = side_line(domain, m.side);
+      for (std::size_t k = before; k < out.size();) {
+        const Vec2& image = out[k].theta;
+        const double den = image[ac] - theta[ac];
+        const double t = std::abs(den) < 1e-300 ? 0.0 : std::clamp((line - theta[ac]) / den, 0.0, 1.0);
+        const double s = theta[al] + t * (image[al] - theta[al]);
+        const double reach = out[k].half_width.maxCoeff();
+        if (s < m.lo - reach || s > m.hi + reach)
+          out.erase(out.begin() + long(k));
+        else
+          ++k;
+      }
     }
     // The same diagonal image is reached both ways round the corner: keep it once.
     for (std::size_t k = first_diagonal; k < out.size(); ++k)

@@ -1,0 +1,131 @@
+// param-genus0: the patch decompositions through the shell stage (paper §4.2: supports that reach across
+// seams). The opened bunny's three rectangles discretize with the reference surface close to the cloud
+// everywhere (no material glued across a fold), and a static load case moves neighbouring points together;
+// the double torus discretizes at 1,600 nodes (a corner where a slice meets a top seam once left a node
+// with no cloud point in its support).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "core/io/read_points.h"
+#include "core/param/parameterize.h"
+#include "core/pointcloud/shapes.h"
+#include "core/shell/discretization.h"
+#include "core/shell/shell.h"
+
+using namespace ps;
+
+namespace {
+
+// scripts/lib/fig4.lua's opening of bunny00.off (see tests/param/test_patches.cpp).
+pointcloud::Cloud opened_bunny(double* size_out) {
+  pointcloud::Cloud bunny(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/bunny00.off").data.positions);
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < bunny.size(); ++i) box.extend(bunny.position(i));
+  const double size = box.diagonal().norm();
+  *size_out = size;
+  auto highest = [&](const Vec3* away) {
+    Vec3 best = Vec3::Zero();
+    double by = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < bunny.size(); ++i) {
+      const Vec3& q = bunny.position(i);
+      if ((!away || (q - *away).norm() > 0.2 * size) && q.y() > by) best = q, by = q.y();
+    }
+    return best;
+  };
+  const Vec3 ear1 = highest(nullptr), ear2 = highest(&ear1);
+  const double r = 0.04 * size;
+  pointcloud::Cloud opened = bunny.cut_hole(ear1, r).cut_hole(ear2, r);
+  const Vec3 bottom = opened.position(std::size_t(opened.nearest(Vec3(box.center().x(), box.min().y(), box.center().z()))));
+  return opened.cut_hole(bottom, 2 * r);
+}
+
+}  // namespace
+
+TEST(Genus0Shell, OpenedBunnyHasNoFold) {
+  double size = 0;
+  const pointcloud::Cloud c = opened_bunny(&size);
+  const param::Parameterization p = param::parameterize(c);
+  ASSERT_EQ(p.patches.size(), 3u);
+  shell::ShellOptions o;
+  o.material.E = 5e7;
+  o.material.thickness = 0.01 * size;
+  o.nonlinear = false;
+  o.discretization.target_nodes = 440;
+  o.discretization.basis = shell::Basis::cubic;
+  shell::Shell s(c, p, o);
+  const shell::FitReport& fit = s.discretization().fit;
+  std::printf("nodes %d, fit rms %.3g (%.3g of the size), max %.3g (%.3g of the size) at point %d\n",
+              s.discretization().node_count(), fit.rms, fit.rms / size, fit.max, fit.max / size, fit.worst_point);
+  // Session 2's single chart with slits (material glued across its fold) gave rms 1.8 % of the size in
+  // scenario 303. Measured now: rms 0.69 % at 402 nodes (0.33 % at 767), 99.9 % of the points within 2.2 %,
+  // the largest 3.5 % at one spot of the bottom cylinder's interior (distortion 1.07 there; the same at 767
+  // nodes: a feature the nodes do not resolve, not a seam).
+  std::vector<double> err;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    err.push_back((s.discretization().reference_position(s.discretization().cloud_points[i]) - c.position(i)).norm() / size);
+  std::sort(err.begin(), err.end());
+  EXPECT_LT(fit.rms / size, 0.01);
+  EXPECT_LT(err[err.size() * 999 / 1000], 0.03);
+  EXPECT_LT(err.back(), 0.05);
+  // Fixed at the bottom rim, pulled sideways at the ear rims (scenario 303's load case, static).
+  const auto& loops = c.boundaries().loops;
+  ASSERT_EQ(loops.size(), 3u);
+  auto mean_y = [&](const std::vector<int>& l) {
+    double y = 0;
+    for (int i : l) y += c.position(std::size_t(i)).y();
+    return y / double(l.size());
+  };
+  std::vector<std::vector<int>> sorted(loops.begin(), loops.end());
+  std::sort(sorted.begin(), sorted.end(), [&](const auto& a, const auto& b) { return mean_y(a) < mean_y(b); });
+  std::vector<int> ears = sorted[1];
+  ears.insert(ears.end(), sorted[2].begin(), sorted[2].end());
+  s.fix(sorted[0], "xyz");
+  s.force(ears, [](double) { return Vec3(150, 0, 0); });
+  s.solve_static({});
+  // No fold: neighbouring cloud points move together. Largest relative displacement difference of 8-NN
+  // pairs over the mean displacement, against the pair distance over the size.
+  const auto& nb = c.neighbours(8);
+  double umax = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) umax = std::max(umax, s.displacement(int(i)).norm());
+  double worst = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    for (int k = 0; k < 8; ++k) {
+      const int j = nb.of(i)[k];
+      const double du = (s.displacement(int(i)) - s.displacement(j)).norm();
+      const double dx = (c.position(i) - c.position(std::size_t(j))).norm();
+      const double rate = du / umax / (dx / size);
+      if (rate > worst) worst = rate, at = i;
+    }
+  std::printf("largest displacement %.3g; steepest neighbour difference %.3g x umax per size at point %zu\n", umax,
+              worst, at);
+  // Measured 12.3 (at an ear rim, where the point forces act). Material glued across a fold moves the
+  // points on its two sides apart by a fraction of umax over a spacing (h / size = 0.004): a rate of ~100.
+  EXPECT_GT(umax, 0);
+  EXPECT_LT(worst, 40);
+}
+
+TEST(Genus0Shell, DoubleTorusAt1600Nodes) {
+  pointcloud::shapes::Sampling sm;
+  sm.n = 10000;
+  const pointcloud::Cloud c = pointcloud::shapes::double_torus(1.0, 0.3, sm);
+  const param::Parameterization p = param::parameterize(c);
+  ASSERT_EQ(p.genus, 2);
+  shell::DiscretizationOptions o;
+  o.target_nodes = 1600;
+  const shell::Discretization d = shell::discretize(c, p, o);
+  double worst = 0;
+  for (const auto& sv : d.cloud_points) worst = std::max(worst, std::abs(sv.N.sum() - 1));
+  std::printf("nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", d.node_count(), d.fit.rms,
+              d.fit.relative_rms, d.fit.max, d.fit.worst_point);
+  EXPECT_LT(worst, 1e-8);
+  // Measured: 1,563 nodes, rms 0.15 % of the diagonal; the largest error (0.4, near a seam corner of the big
+  // cylinder) does not shrink with the node count (docs/param.md: open).
+  EXPECT_LT(d.fit.relative_rms, 0.005);
+  EXPECT_GT(d.node_count(), 1400);
+}

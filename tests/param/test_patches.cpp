@@ -1,0 +1,258 @@
+// param-genus0: the patch decomposition (paper §3.2 "From 1-form to parameters") on every topology it
+// serves — genus 0 with b >= 3 boundaries (pairs of pants, the opened bunny) and closed genus 2 — checked on
+// its own terms: each patch's θ is continuous inside it, the seams carry θ across, the patch rectangles
+// are disjoint in the plane and no point sits in the wrong patch.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/io/read_points.h"
+#include "core/param/parameterize.h"
+#include "core/pointcloud/shapes.h"
+
+using namespace ps;
+namespace shapes = ps::pointcloud::shapes;
+
+namespace {
+
+shapes::Sampling sampling(int n, std::uint64_t seed = 1) {
+  shapes::Sampling s;
+  s.n = n;
+  s.seed = seed;
+  return s;
+}
+
+struct SideReport {
+  int isolated = 0;       // points whose patch none of their 8 nearest neighbours shares
+  int minority = 0;       // points in a patch that fewer than 2 of their 8 neighbours share
+  int jumps = 0;          // same-patch neighbour pairs whose θ difference is not the local ∫ω (nor a seam)
+  int pairs = 0;
+};
+
+SideReport sides(const pointcloud::Cloud& c, const param::Parameterization& p, const std::vector<char>& skip = {}) {
+  const auto& nb = c.neighbours(8);
+  SideReport r;
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    if (!skip.empty() && skip[a]) continue;
+    int same = 0;
+    for (int k = 0; k < 8; ++k) {
+      const int b = nb.of(a)[k];
+      if (p.patch[std::size_t(b)] != p.patch[a]) continue;
+      ++same;
+      const Vec3 dx = c.position(std::size_t(b)) - c.position(a);
+      const Vec2 inc(0.5 * (p.omega1[a] + p.omega1[std::size_t(b)]).dot(dx),
+                     0.5 * (p.omega2[a] + p.omega2[std::size_t(b)]).dot(dx));
+      ++r.pairs;
+      // Across the patch's own slice θ1 jumps by its period (the slice seam): not a jump of θ.
+      Vec2 d = p.theta[std::size_t(b)] - p.theta[a] - inc;
+      const double P = p.patches[std::size_t(p.patch[a])].domain.sizes().x();
+      d.x() -= P * std::round(d.x() / P);
+      if (d.norm() > 3 * c.spacing()) ++r.jumps;
+    }
+    if (same == 0) ++r.isolated;
+    if (same < 2) ++r.minority;
+  }
+  return r;
+}
+
+
+// For every neighbour pair in different patches (or across a patch's own slice): the seam that holds the
+// first point's patch side must carry its θ, advanced by the local increment ∫ω (midpoint rule), onto the
+// other point's θ: θ is continuous across the seams through their transition maps. Returns the worst
+// mismatch of the explained pairs (model units; θ is scaled to mean λ = 1) and counts the pairs no seam
+// explains within 3 spacings.
+struct SeamReport {
+  double worst = 0;
+  int unexplained = 0, checked = 0;
+};
+
+SeamReport seam_continuity(const pointcloud::Cloud& c, const param::Parameterization& p,
+                           const std::vector<char>& skip = {}) {
+  const auto& nb = c.neighbours(8);
+  SeamReport r;
+  for (std::size_t a = 0; a < c.size(); ++a)
+    for (int k = 0; k < 8; ++k) {
+      if (!skip.empty() && skip[a]) continue;
+      const int b = nb.of(a)[k];
+      const Vec3 dx = c.position(std::size_t(b)) - c.position(a);
+      const Vec2 inc(0.5 * (p.omega1[a] + p.omega1[std::size_t(b)]).dot(dx),
+                     0.5 * (p.omega2[a] + p.omega2[std::size_t(b)]).dot(dx));
+      const Vec2 direct = p.theta[std::size_t(b)] - p.theta[a] - inc;
+      if (p.patch[a] == p.patch[std::size_t(b)] && direct.norm() < 3 * c.spacing()) continue;
+      ++r.checked;
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& s : p.seams)
+        for (int dir = 0; dir < 2; ++dir) {
+          const int from = dir ? s.patch_b : s.patch_a, to = dir ? s.patch_a : s.patch_b;
+          if (from != p.patch[a] || to != p.patch[std::size_t(b)]) continue;
+          const Vec2 y = p.theta[a] + inc;
+          const Vec2 mapped = dir ? Vec2(s.rotation.transpose() * (y - s.translation)) : Vec2(s.rotation * y + s.translation);
+          best = std::min(best, (mapped - p.theta[std::size_t(b)]).norm());
+        }
+      if (best > 3 * c.spacing())
+        ++r.unexplained;
+      else
+        r.worst = std::max(r.worst, best);
+    }
+  return r;
+}
+
+// Largest overlap area of two patch rectangles, relative to the smaller one.
+double worst_overlap(const param::Parameterization& p) {
+  double worst = 0;
+  for (std::size_t a = 0; a < p.patches.size(); ++a)
+    for (std::size_t b = a + 1; b < p.patches.size(); ++b) {
+      const auto& A = p.patches[a].domain;
+      const auto& B = p.patches[b].domain;
+      const Vec2 lo = A.min().cwiseMax(B.min()), hi = A.max().cwiseMin(B.max());
+      const double area = std::max(0.0, hi.x() - lo.x()) * std::max(0.0, hi.y() - lo.y());
+      worst = std::max(worst, area / std::min(A.volume(), B.volume()));
+    }
+  return worst;
+}
+
+// Every point in exactly one patch and inside its rectangle; the points fill each rectangle (their
+// bounding box is the rectangle, to a few spacings).
+void expect_patches_partition(const pointcloud::Cloud& c, const param::Parameterization& p) {
+  std::vector<int> seen(c.size(), 0);
+  for (std::size_t k = 0; k < p.patches.size(); ++k) {
+    const auto& patch = p.patches[k];
+    EXPECT_EQ(patch.kind, "cylinder");
+    Eigen::AlignedBox2d box;
+    for (int i : patch.points) {
+      ++seen[std::size_t(i)];
+      EXPECT_EQ(p.patch[std::size_t(i)], int(k));
+      EXPECT_LT(patch.domain.exteriorDistance(p.theta[std::size_t(i)]), 1e-9);
+      box.extend(p.theta[std::size_t(i)]);
+    }
+    EXPECT_LT((box.min() - patch.domain.min()).cwiseAbs().maxCoeff(), 3 * c.spacing()) << "patch " << k;
+    EXPECT_LT((box.max() - patch.domain.max()).cwiseAbs().maxCoeff(), 3 * c.spacing()) << "patch " << k;
+  }
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(seen[i], 1) << "point " << i;
+}
+
+// Glued length of each side: the slice sides whole; a top/bottom side either wholly glued or free.
+struct SideLengths {
+  double slice = 0, top = 0, bottom = 0;
+};
+std::vector<SideLengths> side_lengths(const param::Parameterization& p) {
+  std::vector<SideLengths> out(p.patches.size());
+  for (const auto& s : p.seams) {
+    if (s.side_a == 0) out[std::size_t(s.patch_a)].slice += s.to - s.from;
+    if (s.side_a == 3) out[std::size_t(s.patch_a)].top += s.to - s.from;
+    if (s.side_b == 2) out[std::size_t(s.patch_b)].bottom += s.to - s.from;
+  }
+  return out;
+}
+
+}  // namespace
+
+// The gallery's double torus (docs/gallery/make_gallery.lua): its checkerboard looked speckled near some
+// seams, as if points there sat in the patch across the seam. Measured at HEAD of session 2 and now: no
+// point is isolated among its 8 neighbours' patches and θ is continuous inside every patch (the speckle
+// came from elsewhere, docs/param.md); what was wrong is that the rectangles of the two handles overlapped
+// in the plane (patch 2 began inside patch 1), so the domain view mixed them. Now they are laid apart.
+TEST(PatchSides, DoubleTorusPointsSitInTheirOwnPatch) {
+  auto c = shapes::double_torus(1.0, 0.3, sampling(12000));
+  auto p = param::parameterize(c);
+  ASSERT_EQ(p.genus, 2);
+  ASSERT_EQ(p.patches.size(), 3u);
+  const SideReport r = sides(c, p);
+  std::printf("isolated %d, minority %d, jumps %d of %d pairs\n", r.isolated, r.minority, r.jumps, r.pairs);
+  EXPECT_EQ(r.isolated, 0);
+  EXPECT_LE(r.minority, 5);      // measured 1: a point next to a zero
+  EXPECT_LE(r.jumps, r.pairs / 10000);
+  EXPECT_EQ(worst_overlap(p), 0.0);
+  expect_patches_partition(c, p);
+  const SeamReport s = seam_continuity(c, p);
+  EXPECT_GT(s.checked, 100);
+  EXPECT_LE(s.unexplained, s.checked / 100);
+  EXPECT_LT(s.worst, c.spacing());
+}
+
+// === Genus 0 with b >= 3 (paper §3.2 steps 2-4 on the boundary forms): the critical level curves of the
+// boundary function through its zeros cut the surface into cylinders.
+namespace {
+
+void expect_genus0_cylinders(const pointcloud::Cloud& c, const param::Parameterization& p, int b) {
+  EXPECT_EQ(p.genus, 0);
+  EXPECT_EQ(p.boundaries, b);
+  EXPECT_EQ(p.forms, b - 1);
+  EXPECT_EQ(int(p.zeros.size()), b - 2);
+  ASSERT_EQ(int(p.patches.size()), 2 * b - 3);  // edges of the Reeb graph: b leaves, b − 2 vertices
+  expect_patches_partition(c, p);
+  EXPECT_EQ(worst_overlap(p), 0.0);
+  // Each cylinder: its slice sides glued whole; of its level sides, one is a rim (free) or both are glued.
+  const auto len = side_lengths(p);
+  int rims = 0;
+  for (std::size_t k = 0; k < p.patches.size(); ++k) {
+    const Vec2 size = p.patches[k].domain.sizes();
+    EXPECT_NEAR(len[k].slice, size.y(), 1e-9 * size.y());
+    for (double side : {len[k].top, len[k].bottom}) {
+      if (side == 0)
+        ++rims;
+      else
+        EXPECT_NEAR(side, size.x(), 0.02 * size.x()) << "patch " << k;
+    }
+  }
+  EXPECT_EQ(rims, b);
+  // The map itself (not its decomposition) is off next to ragged rims (docs/param.md: θ disagrees with the
+  // local ∫ω by 3-10 spacings at a few hundred of the bunny's 290k neighbour pairs there): pairs within 15
+  // spacings of a rim are left out.
+  std::vector<char> near_rim(c.size(), 0);
+  for (const auto& loop : c.boundaries().loops)
+    for (int i : loop)
+      for (int j : c.tree().radius(c.position(std::size_t(i)), 15 * c.spacing())) near_rim[std::size_t(j)] = 1;
+  const SeamReport r = seam_continuity(c, p, near_rim);
+  std::printf("%zu patches, %zu seams; seam pairs %d, unexplained %d, worst %.3g h; distortion mean %.4f p95 %.4f\n",
+              p.patches.size(), p.seams.size(), r.checked, r.unexplained, r.worst / c.spacing(), p.distortion_mean,
+              p.distortion_p95);
+  EXPECT_GT(r.checked, 100);
+  EXPECT_LE(r.unexplained, r.checked / 100);
+  EXPECT_LT(r.worst, c.spacing());
+  const SideReport s = sides(c, p, near_rim);
+  EXPECT_EQ(s.isolated, 0);
+  EXPECT_LE(s.jumps, s.pairs / 1000);
+}
+
+}  // namespace
+
+namespace {
+// The paper's Fig. 4 opening (scripts/lib/fig4.lua): holes at the two ear tips (the highest point, and the
+// highest point a fifth of the model away from it; y is up), radius 0.04 of the diagonal, and at the bottom.
+pointcloud::Cloud opened_bunny() {
+  pointcloud::Cloud bunny(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/bunny00.off").data.positions);
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < bunny.size(); ++i) box.extend(bunny.position(i));
+  const double size = box.diagonal().norm();
+  auto highest = [&](const Vec3* away) {
+    Vec3 best = Vec3::Zero();
+    double by = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < bunny.size(); ++i) {
+      const Vec3& q = bunny.position(i);
+      if ((!away || (q - *away).norm() > 0.2 * size) && q.y() > by) best = q, by = q.y();
+    }
+    return best;
+  };
+  const Vec3 ear1 = highest(nullptr), ear2 = highest(&ear1);
+  const double r = 0.04 * size;
+  pointcloud::Cloud opened = bunny.cut_hole(ear1, r).cut_hole(ear2, r);
+  const Vec3 bottom = opened.position(std::size_t(opened.nearest(Vec3(box.center().x(), box.min().y(), box.center().z()))));
+  return opened.cut_hole(bottom, 2 * r);
+}
+}  // namespace
+
+TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
+  const pointcloud::Cloud c = opened_bunny();
+  auto p = param::parameterize(c);
+  expect_genus0_cylinders(c, p, 3);
+  // The same map as the single slit chart of session 2 up to translations per patch: mean 1.133, p95 1.211.
+  EXPECT_LT(p.distortion_mean, 1.18);
+  EXPECT_LT(p.distortion_p95, 1.3);
+}
+
