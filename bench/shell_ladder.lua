@@ -23,7 +23,10 @@ local png_dir = ps.args[3] or work
 assert(mode == "quick" or mode == "full", "mode must be quick or full, not " .. mode)
 os.execute("mkdir -p '" .. work .. "/ccx' '" .. png_dir .. "'")
 
-local bases = {"linear", "quadratic", "cubic"}
+-- PS_BENCH_BASES="cubic" (comma separated) runs only those bases; PS_BENCH_CCX=0 skips CalculiX.
+local bases = {}
+for b in (os.getenv("PS_BENCH_BASES") or "linear,quadratic,cubic"):gmatch("[^,]+") do bases[#bases + 1] = b end
+local run_ccx = os.getenv("PS_BENCH_CCX") ~= "0"
 
 -- The three problems (shared/design/benchmarks.md). Each gives the pointshell model (cloud, conditions,
 -- loads, the measured value) and the ccx model (mesh map, conditions, loads, the watched node).
@@ -110,36 +113,72 @@ end
 -- Pinched cylinder: R = 300, L = 600, t = 3, E = 3e6, ν = 0.3, radial loads P = 1 at (±R, 0, 0); ends on
 -- rigid diaphragms (u_x = u_y = 0); u_z = 0 at one point of the mid-length ring (zero there by symmetry)
 -- removes the axial rigid translation. Whole cylinder. Value: inward radial displacement under a load.
+-- The deflection under a point load varies on √(Rt) ≈ 30 and its moments are log-singular: pointshell refines
+-- the nodes at both loads (ps.shell refine = {{point = i, levels = 3, rings = 3}}, docs/shell.md "Pinched
+-- cylinder") and the cloud is densified there (the reference surface is fitted from the cloud). "nodes" is the
+-- base (λ-driven) target; the table shows the refined count. PS_PINCH_LEVELS = 0 runs the uniform ladder.
 do
   local R, L, t, E, nu = 300.0, 600.0, 3.0, 3e6, 0.3
+  local levels = tonumber(os.getenv("PS_PINCH_LEVELS") or "3")
+  local rings = tonumber(os.getenv("PS_PINCH_RINGS") or "3")
   problems.pinched = {
     title = "pinched cylinder: radial displacement under the load", reference = 1.8282e-5,
-    nodes = {quick = {400, 900, 1600}, full = {400, 900, 1600, 2500}},
+    nodes = {quick = {900, 1600, 2000}, full = {400, 900, 1600, 2000, 2500}},
     elements = {quick = {4, 8, 16}, full = {4, 8, 16, 24, 32}},      -- 3n around × n along
     quadrature = {linear = 3, quadratic = 4, cubic = 4},
     -- The generated cylinder plus cloud points exactly at the two loads and at the u_z anchor (as ccx has
-    -- nodes there): with the nearest generated point instead, the load moves by up to half a spacing.
-    -- Written as .xyz with the analytic normals and read back (Lua has no point-list constructor).
-    cloud = function(points)
+    -- nodes there): with the nearest generated point instead, the load moves by up to half a spacing. With
+    -- refinement, points at a third of the refined cell size over each level's square around the loads
+    -- (jittered). At half the cell size (what the C++ test with the analytic parameterization uses) the
+    -- computed parameterization of the locally dense cloud is off enough at one of the two loads that its
+    -- deflection is +4.1 % at base 1,600 (the other load: −1.0 %); at a third both are −1.1 %. Denser
+    -- (a quarter) makes the Morse function's topology check fail on the density jump.
+    cloud = function(points, target)
       local base = ps.shapes.cylinder{radius = R, length = L, n = points, seed = 3}
-      local path = work .. "/pinched_cloud.xyz"
-      local f = assert(io.open(path, "w"))
+      local xs, ns = {}, {}
+      local function add(phi, z)
+        xs[#xs + 1] = {R * math.cos(phi), R * math.sin(phi), z}
+        ns[#ns + 1] = {math.cos(phi), math.sin(phi), 0}
+      end
       for i = 1, base:count() do
-        local x, n = base:position(i), base:normal(i)
-        f:write(string.format("%.17g %.17g %.17g %.17g %.17g %.17g\n", x[1], x[2], x[3], n[1], n[2], n[3]))
+        xs[#xs + 1], ns[#ns + 1] = base:position(i), base:normal(i)
       end
-      for _, q in ipairs{{R, 0}, {-R, 0}, {0, R}} do
-        f:write(string.format("%.17g %.17g 0 %.17g %.17g 0\n", q[1], q[2], q[1] / R, q[2] / R))
+      add(0, 0)
+      add(math.pi, 0)
+      add(math.pi / 2, 0)
+      local cell = 1.1 * math.sqrt(2 * math.pi * R * L / target)   -- the base cell, with a margin
+      local seed = 12345
+      local function jitter()                                      -- deterministic, in [-0.5, 0.5)
+        seed = (seed * 1103515245 + 12345) % 2147483648
+        return seed / 2147483648 - 0.5
       end
-      f:close()
-      return ps.load(path)
+      for _, phi0 in ipairs{0, math.pi} do
+        local inner = 0
+        for k = levels, 1, -1 do
+          local size = cell / 2 ^ k
+          local step, reach = size / 3, (rings + 4) * size
+          local n = math.ceil(reach / step)
+          for i = -n, n do
+            for j = -n, n do
+              local du = i * step + (i ~= 0 and 0.3 * step * jitter() or 0)
+              local dz = j * step + (j ~= 0 and 0.3 * step * jitter() or 0)
+              local r = math.max(math.abs(du), math.abs(dz))
+              if (i ~= 0 or j ~= 0) and r >= inner and r <= reach then add(phi0 + du / R, dz) end
+            end
+          end
+          inner = reach
+        end
+      end
+      return ps.cloud(xs, ns)
     end,
     pointshell = function(c, p, o)
+      local ia, ib = c:nearest({R, 0, 0}), c:nearest({-R, 0, 0})
+      local refine = levels > 0 and {{point = ia, levels = levels, rings = rings},
+                                     {point = ib, levels = levels, rings = rings}} or nil
       local s = ps.shell(p, {E = E, nu = nu, thickness = t, nodes = o.nodes, basis = o.basis,
-                             quadrature = o.quadrature, nonlinear = false})
+                             quadrature = o.quadrature, nonlinear = false, refine = refine})
       s:fix(c:select(function(x, y, z) return math.abs(math.abs(z) - L / 2) < 1e-6 end), "xy")
       s:fix({c:nearest({0, R, 0})}, "z")
-      local ia, ib = c:nearest({R, 0, 0}), c:nearest({-R, 0, 0})
       local function inward(i)
         local x = c:position(i)
         local r = math.sqrt(x[1] ^ 2 + x[2] ^ 2)
@@ -218,12 +257,12 @@ for _, name in ipairs(names) do
                               P.title, P.reference)
   local series = {}
   local curves = {}
-  for _, b in ipairs(bases) do curves[b] = {} end
+  for _, b in ipairs{"linear", "quadratic", "cubic"} do curves[b] = {} end
   print(string.format("%-14s %6s %7s %7s %12s %9s %7s %7s %7s %6s", "method", "nodes", "points", "dofs", "value",
                       "error %", "param s", "shell s", "total s", "order"))
   for _, target in ipairs(P.nodes[mode]) do
     local points = math.max(2000, 6 * target)
-    local c = P.cloud(points)
+    local c = P.cloud(points, target)
     local c0 = os.clock()
     local p = ps.parameterize(c)
     p:info()                                  -- forces the (lazy) stages inside the timed region
@@ -251,7 +290,7 @@ for _, name in ipairs(names) do
       collectgarbage()
     end
   end
-  for _, element in ipairs{"S8R", "S4"} do
+  for _, element in ipairs(run_ccx and {"S8R", "S4"} or {}) do
     local rows = {}
     curves[element] = rows
     for _, n in ipairs(P.elements[mode]) do
@@ -286,7 +325,7 @@ for _, name in ipairs(names) do
   print(string.format("%-14s %12s %24s %9s %9s %9s", "summary", "fitted order", "best |error| % at CPU s",
                       "s to 1 %", "s to .3 %", "s to .1 %"))
   for _, key in ipairs{"linear", "quadratic", "cubic", "S8R", "S4"} do
-    local rows, best = curves[key], nil
+    local rows, best = curves[key] or {}, nil
     for _, r in ipairs(rows) do
       if not best or math.abs(r.error) < math.abs(best.error) then best = r end
     end
@@ -305,7 +344,7 @@ for _, name in ipairs(names) do
   local by_nodes = {}
   for _, key in ipairs{"linear", "quadratic", "cubic", "S8R", "S4"} do
     local x, n, y = {}, {}, {}
-    for _, r in ipairs(curves[key]) do
+    for _, r in ipairs(curves[key] or {}) do
       x[#x + 1] = math.max(r.total, 1e-3)      -- ccx's `times` resolution is 10 ms
       n[#n + 1] = r.nodes
       y[#y + 1] = math.max(100 * math.abs(r.error), 1e-4)

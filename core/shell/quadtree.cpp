@@ -383,15 +383,30 @@ int Quadtree::refine_around(int patch, const Vec2& theta, double radius, double 
   require(patch >= 0 && patch < int(grids_.size()), "shell: refine in patch " + std::to_string(patch) +
                                                          " (the tree has " + std::to_string(grids_.size()) + " patches)");
   require(radius >= 0 && size > 0 && theta.allFinite(), "shell: refine needs a finite θ, radius ≥ 0 and size > 0");
-  const Eigen::AlignedBox2d region(theta - Vec2::Constant(radius), theta + Vec2::Constant(radius));
+  // The square around θ, and its part beyond a glued side carried into the neighbouring patch (a load on
+  // or near a seam, e.g. the periodic seam of a cylinder, refines both sides alike). One seam hop.
+  std::vector<std::pair<int, Eigen::AlignedBox2d>> regions;
+  regions.emplace_back(patch, Eigen::AlignedBox2d(theta - Vec2::Constant(radius), theta + Vec2::Constant(radius)));
+  const Eigen::AlignedBox2d& domain = grids_[std::size_t(patch)].domain;
+  for (const SeamMap& m : maps_) {
+    if (m.from_patch != patch) continue;
+    Vec2 far = theta;
+    far[across_axis(m.side)] += (m.side == 0 || m.side == 2 ? -radius : radius);
+    if (beyond_side(domain, m.side, far) <= 0) continue;
+    const Vec2 c = m.apply(theta);
+    const double r = radius * m.rotation.cwiseAbs().rowwise().sum().maxCoeff();  // box of the rotated square
+    regions.emplace_back(m.to_patch, Eigen::AlignedBox2d(c - Vec2::Constant(r), c + Vec2::Constant(r)));
+  }
   int splits = 0;
   for (bool again = true; again;) {
     again = false;
     for (int c = 0; c < int(cells_.size()); ++c) {
       const Cell& cell = cells_[std::size_t(c)];
-      if (!cell.leaf() || cell.patch != patch || cell.level >= max_level_ || cell.size.maxCoeff() <= size) continue;
+      if (!cell.leaf() || cell.level >= max_level_ || cell.size.maxCoeff() <= size) continue;
       const Eigen::AlignedBox2d box(cell.lo, cell.lo + cell.size);
-      if (!box.intersects(region)) continue;
+      bool hit = false;
+      for (const auto& [q, region] : regions) hit = hit || (cell.patch == q && box.intersects(region));
+      if (!hit) continue;
       split_one(c);
       ++splits;
       again = true;

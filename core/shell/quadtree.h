@@ -57,6 +57,7 @@ class Quadtree {
   std::vector<int> split(int cell);
   // Local refinement (point loads, crack tips): splits every leaf of the patch that meets the square of
   // half side `radius` around θ until its larger side is at most `size` (parameter units), keeping 2:1.
+  // Where the square reaches beyond a glued side, its image in the neighbouring patch is refined too.
   // Returns how many leaves were split.
   int refine_around(int patch, const Vec2& theta, double radius, double size);
   // Splits leaves until every pair of edge neighbours differs by at most one level.

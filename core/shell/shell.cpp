@@ -12,6 +12,19 @@
 
 namespace ps::shell {
 
+namespace {
+SetupCall call_of(SetupCall::Kind kind, std::vector<int> points = {}, std::string components = {},
+                  const Vec3& value = Vec3::Zero(), bool scheduled = false) {
+  SetupCall c;
+  c.kind = kind;
+  c.points = std::move(points);
+  c.components = std::move(components);
+  c.value = value;
+  c.scheduled = scheduled;
+  return c;
+}
+}  // namespace
+
 Shell::Shell(const pointcloud::Cloud& cloud, const param::Parameterization& param, const ShellOptions& options)
     : Shell(discretize(cloud, param, options.discretization), cloud, param, options) {}
 
@@ -160,7 +173,7 @@ void Shell::conditions_changed() {
 void Shell::fix(const std::vector<int>& points, const std::string& components) {
   record([points, components](Shell& s) { s.fix(points, components); });
   constraints_.fix(condition_shapes(thin(points, "fix"), points), components);
-  note_call({SetupCall::Kind::fix, points, components});
+  note_call(call_of(SetupCall::Kind::fix, points, components));
   conditions_changed();
 }
 
@@ -193,41 +206,41 @@ void Shell::clamp(const std::vector<int>& points) {
     across.push_back(n);
   }
   constraints_.clamp(condition_shapes(kept, points), disc_.reference, across);
-  note_call({SetupCall::Kind::clamp, points});
+  note_call(call_of(SetupCall::Kind::clamp, points));
   conditions_changed();
 }
 
 void Shell::symmetry(const std::vector<int>& points, const Vec3& normal) {
   record([points, normal](Shell& s) { s.symmetry(points, normal); });
   constraints_.symmetry(condition_shapes(thin(points, "symmetry"), points), disc_.reference, normal);
-  note_call({SetupCall::Kind::symmetry, points, "", normal});
+  note_call(call_of(SetupCall::Kind::symmetry, points, "", normal));
   conditions_changed();
 }
 
 void Shell::force(const std::vector<int>& points, VecSchedule total) {
   record([points, total](Shell& s) { s.force(points, total); });
   loads_.force(shapes_at(points, "force"), std::move(total));
-  note_call({SetupCall::Kind::force, points, "", Vec3::Zero(), true});
+  note_call(call_of(SetupCall::Kind::force, points, "", Vec3::Zero(), true));
 }
 void Shell::pressure(ScalarSchedule p) {
   record([p](Shell& s) { s.pressure(p); });
   loads_.pressure(std::move(p));
-  note_call({SetupCall::Kind::pressure, {}, "", Vec3::Zero(), true});
+  note_call(call_of(SetupCall::Kind::pressure, {}, "", Vec3::Zero(), true));
 }
 void Shell::surface_load(VecSchedule q) {
   record([q](Shell& s) { s.surface_load(q); });
   loads_.surface_load(std::move(q));
-  note_call({SetupCall::Kind::surface_load, {}, "", Vec3::Zero(), true});
+  note_call(call_of(SetupCall::Kind::surface_load, {}, "", Vec3::Zero(), true));
 }
 void Shell::gravity(VecSchedule g) {
   record([g](Shell& s) { s.gravity(g); });
   loads_.gravity(std::move(g));
-  note_call({SetupCall::Kind::gravity, {}, "", Vec3::Zero(), true});
+  note_call(call_of(SetupCall::Kind::gravity, {}, "", Vec3::Zero(), true));
 }
 void Shell::moment(const std::vector<int>& points, VecSchedule total) {
   record([points, total](Shell& s) { s.moment(points, total); });
   loads_.moment(shapes_at(points, "moment"), disc_.reference, std::move(total));
-  note_call({SetupCall::Kind::moment, points, "", Vec3::Zero(), true});
+  note_call(call_of(SetupCall::Kind::moment, points, "", Vec3::Zero(), true));
 }
 
 // Constant loads: the same as a constant schedule, and the call's value is kept for checkpoints.
@@ -486,6 +499,14 @@ Energies Shell::energy() const {
   if (dynamics_) e.kinetic = dynamics_->kinetic_energy(state_);
   e.external = loads_.work(as, state_.u, state_.time);
   return e;
+}
+
+double Shell::reaction_work(const Eigen::VectorXd& du) const {
+  require(du.size() == 3 * disc_.node_count(), "reaction_work: δu has " + std::to_string(du.size()) +
+                                                   " values, the shell " + std::to_string(3 * disc_.node_count()) + " dofs");
+  const Assembler& as = assembler();
+  const Eigen::VectorXd fint = as.assemble(state_.u, 1).gradient;
+  return du.dot(fint - loads_.evaluate(as, state_.u, state_.time, false).force);
 }
 
 io::PointData Shell::point_data() const {

@@ -142,6 +142,11 @@ class Shell {
   Vec3 position(int point) const;
   PointStress stress(int point) const;
   Energies energy() const;
+  // Work of the support reactions on a virtual nodal displacement δu (3 per node) at the current state:
+  // δu·(f_int − f_ext). With a δu that turns a clamped edge (slope ψ(s), no deflection there or at other
+  // supports) it is ∫ m ψ ds: the edge moment as the work-conjugate of the edge rotation, which converges
+  // faster than the moment from MLS second derivatives at the edge (docs/shell.md "Moments").
+  double reaction_work(const Eigen::VectorXd& du) const;
   // Deformed points with arrays displacement (3), max_principal_stress, principal_direction (3),
   // membrane (3), bending (3), reference (3).
   io::PointData point_data() const;

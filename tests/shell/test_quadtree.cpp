@@ -178,6 +178,19 @@ TEST(Quadtree, RefineAroundAPoint) {
   EXPECT_THROW(t.refine_around(2, load, 0.1, 0.1), Error);
 }
 
+// A load next to the periodic seam of a cylinder refines both sides of the seam alike (the square around it
+// is carried through the seam map): before, the far side of θ1 = 0 ≡ 2π stayed coarse.
+TEST(Quadtree, RefineAroundAPointReachesAcrossASeam) {
+  auto s = testing::open_cylinder(1, 2, 3000);
+  Quadtree t = build(s.param, 0, 0.25);
+  const Vec2 load(0.05, 0.0);
+  EXPECT_GT(t.refine_around(0, load, 0.1, 0.25 / 8), 0);
+  EXPECT_TRUE(t.balanced());
+  EXPECT_LE(t.cell(t.locate(0, load)).size.maxCoeff(), 0.25 / 8 + 1e-12);
+  EXPECT_LE(t.cell(t.locate(0, Vec2(2 * M_PI - 0.04, 0.05))).size.maxCoeff(), 0.25 / 8 + 1e-12);  // across
+  EXPECT_EQ(t.cell(t.locate(0, Vec2(M_PI, 0.0))).level, 0);  // far away
+}
+
 TEST(Quadtree, BadInputIsAClearError) {
   auto s = testing::plate(1, 1, 500);
   param::Parameterization p = s.param;

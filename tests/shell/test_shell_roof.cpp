@@ -77,15 +77,6 @@ struct Pinch {
   double w = 0, seconds = 0, fit_max = 0;
 };
 
-// Local refinement around a point load: `levels` halvings of the base cell, each level covering `rings`
-// of its cells around the load (Quadtree::refine_around; 2:1 balance grades the rest).
-void refine_at(Quadtree& t, const Vec2& load, double cell, int levels, double rings) {
-  for (int k = 1; k <= levels; ++k) {
-    const double size = cell / std::ldexp(1.0, k);
-    t.refine_around(0, load, rings * size, 1.01 * size);
-  }
-}
-
 // Cloud points at half the cell size of each refinement level over the square it covers (plus a margin for
 // the supports), jittered; `at` maps θ to the surface.
 void densify(Points& pts, const Vec2& load, double cell, int levels, double rings,
@@ -146,13 +137,11 @@ Pinch pinched(int base_nodes, int levels, double rings, int quadrature) {
   std::vector<int> ends;
   for (std::size_t i = 0; i < shape.cloud->size(); ++i)
     if (std::abs(std::abs(shape.cloud->position(i).z()) - L / 2) < 1e-6) ends.push_back(int(i));
-  const ShellOptions o = pinch_options(base_nodes, quadrature);
+  ShellOptions o = pinch_options(base_nodes, quadrature);
+  // Local refinement at both loads (DiscretizationOptions::refine, Lua `refine`): `levels` halvings of the
+  // base cell, each level covering `rings` of its cells around the load; the 2:1 balance grades the rest.
+  if (levels > 0) o.discretization.refine = {{int(load0), levels, rings}, {int(load0) + 1, levels, rings}};
   Discretization d = discretize(*shape.cloud, shape.param, o.discretization);
-  if (levels > 0) {
-    Quadtree t = d.tree;
-    for (double phi : phis) refine_at(t, Vec2(R * phi, 0), cell, levels, rings);
-    d = rediscretize(*shape.cloud, shape.param, o.discretization, t);
-  }
   Pinch out;
   out.fit_max = d.fit.max;
   Shell s(std::move(d), *shape.cloud, shape.param, o);
@@ -178,12 +167,12 @@ double env_double(const char* name, double fallback) {
 }  // namespace
 
 // Whole cylinder. Uniform nodes converge slowly from below (−26.8 % at 385 nodes, −10.3 % at 900, −4.4 % at
-// 1,600). At test size (base 400 nodes, 3 levels of refinement at the loads, 697 nodes) the refined model
-// is −5.05 %: five times closer than the uniform one. The 1 % bar needs base 1,600 + 3 levels (1,952 nodes:
-// −0.57 %, about 1 min; docs/BENCHMARKS.md):
+// 1,600). Base 1,600 nodes + 3 levels of refinement at the loads (1,952 nodes) is −0.57 %: the 1 % bar
+// (benchmarks.md), 4.3 s CPU; the uniform 1,600-node model beside it is −4.4 %. Base 400 + 3 levels (697 nodes)
+// is −5.05 % (docs/BENCHMARKS.md):
 //   PS_PINCH_NODES=1600 PS_PINCH_LEVELS=3 build/tests/shell/test_shell_roof --gtest_filter=*Pinched*
 TEST(ShellRoof, PinchedCylinderRefinedAtTheLoads) {
-  const int nodes = env_int("PS_PINCH_NODES", 400), levels = env_int("PS_PINCH_LEVELS", 3);
+  const int nodes = env_int("PS_PINCH_NODES", 1600), levels = env_int("PS_PINCH_LEVELS", 3);
   const double rings = env_double("PS_PINCH_RINGS", 3);
   const Pinch p = pinched(nodes, levels, rings, env_int("PS_PINCH_GAUSS", 4));
   const double err = p.w / 1.8282e-5 - 1;
@@ -192,7 +181,10 @@ TEST(ShellRoof, PinchedCylinderRefinedAtTheLoads) {
               nodes, levels, rings, p.nodes, p.w, 100 * err, p.seconds, p.fit_max);
   EXPECT_LT(p.w, 1.8282e-5);  // the displacement method is stiff: from below
   if (nodes >= 1600 && levels >= 3) {
-    EXPECT_NEAR(p.w, 1.8282e-5, 0.01 * 1.8282e-5);
+    EXPECT_NEAR(p.w, 1.8282e-5, 0.01 * 1.8282e-5);  // measured −0.57 % at 1,952 nodes
+    const Pinch uniform = pinched(nodes, 0, rings, 4);
+    std::printf("  uniform %d nodes: error %.3f %%\n", uniform.nodes, 100 * (uniform.w / 1.8282e-5 - 1));
+    EXPECT_LT(std::abs(err), 0.25 * std::abs(uniform.w / 1.8282e-5 - 1));  // refinement at the loads pays
   } else if (nodes == 400 && levels == 3) {
     EXPECT_NEAR(err, -0.0505, 0.005);  // measured −5.05 %
     const Pinch uniform = pinched(nodes, 0, rings, 4);
