@@ -153,10 +153,12 @@ std::vector<SideLengths> side_lengths(const param::Parameterization& p) {
 }  // namespace
 
 // The gallery's double torus (docs/gallery/make_gallery.lua): its checkerboard looked speckled near some
-// seams, as if points there sat in the patch across the seam. Measured at HEAD of session 2 and now: no
-// point is isolated among its 8 neighbours' patches and θ is continuous inside every patch (the speckle
-// came from elsewhere, docs/param.md); what was wrong is that the rectangles of the two handles overlapped
-// in the plane (patch 2 began inside patch 1), so the domain view mixed them. Now they are laid apart.
+// seams, as if points there sat in the patch across the seam. Measured: no point is isolated among its 8
+// neighbours' patches, θ is continuous inside every patch, and the patch boundaries are sharp on the
+// surface (below) — the ragged band in the image is the splats of both sides overlapping at a seam, each
+// textured in its own patch's coordinates (docs/param.md). What was wrong in the parameterization is that
+// the rectangles of the two handles overlapped in the plane (patch 2 began inside patch 1), so the domain
+// view mixed them. Now they are laid apart.
 TEST(PatchSides, DoubleTorusPointsSitInTheirOwnPatch) {
   auto c = shapes::double_torus(1.0, 0.3, sampling(12000));
   auto p = param::parameterize(c);
@@ -169,6 +171,21 @@ TEST(PatchSides, DoubleTorusPointsSitInTheirOwnPatch) {
   EXPECT_LE(r.jumps, r.pairs / 10000);
   EXPECT_EQ(worst_overlap(p), 0.0);
   expect_patches_partition(c, p);
+  // The patch boundaries are sharp on the surface: every point with a neighbour in another patch lies
+  // within 2.5 spacings of its own patch's side (λ·θ distance; measured: all within 2.5, 1,615 of 1,623
+  // within 2). A speckle of points on the wrong side of a seam would sit deeper inside.
+  const auto& nb = c.neighbours(8);
+  double deepest = 0;
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    bool boundary = false;
+    for (int k = 0; k < 8; ++k) boundary |= p.patch[std::size_t(nb.of(a)[k])] != p.patch[a];
+    if (!boundary) continue;
+    const auto& d = p.patches[std::size_t(p.patch[a])].domain;
+    const Vec2 t = p.theta[a];
+    const double side = std::min({t.x() - d.min().x(), d.max().x() - t.x(), t.y() - d.min().y(), d.max().y() - t.y()});
+    deepest = std::max(deepest, side * p.lambda[a] / c.spacing());
+  }
+  EXPECT_LT(deepest, 3.0);
   const SeamReport s = seam_continuity(c, p);
   EXPECT_GT(s.checked, 100);
   EXPECT_LE(s.unexplained, s.checked / 100);
