@@ -23,7 +23,7 @@ std::vector<char> same_sheet_neighbours(const pointcloud::Cloud& cloud, int k) {
     bool simple = true;
     for (int a = 0; a < k && simple; ++a) {
       const Vec3 e = x[std::size_t(q[a])] - x[i];
-      simple = nrm[i].dot(nrm[std::size_t(q[a])]) >= one_sheet_cos && std::abs(e.dot(nrm[i])) <= flat_sin * e.norm();
+      simple = std::abs(nrm[i].dot(nrm[std::size_t(q[a])])) >= one_sheet_cos && std::abs(e.dot(nrm[i])) <= flat_sin * e.norm();
     }
     if (simple) continue;
     // The k-ball of i reached through the link graph; stamp[p] == i marks the reached points.
@@ -36,15 +36,18 @@ std::vector<char> same_sheet_neighbours(const pointcloud::Cloud& cloud, int k) {
       const int* l = nb.of(p);
       for (int b = 0; b < link; ++b) {
         const std::size_t m = std::size_t(l[b]);
-        if (stamp[m] == int(i) || (x[m] - x[i]).norm() > r || nrm[p].dot(nrm[m]) < step_cos) continue;
+        if (stamp[m] == int(i) || (x[m] - x[i]).norm() > r || std::abs(nrm[p].dot(nrm[m])) < step_cos) continue;
         stamp[m] = int(i);
         stack.push_back(int(m));
       }
     }
-    for (int a = 0; a < k; ++a) {
-      const std::size_t j = std::size_t(q[a]);
-      keep[i * std::size_t(k) + std::size_t(a)] = stamp[j] == int(i) && nrm[i].dot(nrm[j]) > 0;
-    }
+    int kept = 0;
+    for (int a = 0; a < k; ++a) kept += keep[i * std::size_t(k) + std::size_t(a)] = stamp[std::size_t(q[a])] == int(i);
+    // A point whose neighbours are not reached at all (its normal disagrees with all of them: a sampling
+    // that is no surface at this scale, femur.off's vertex clusters at its tiny handles) keeps them all:
+    // the topology stages then say what they found there instead of an operator failing.
+    if (kept < std::max(3, k / 3))
+      for (int a = 0; a < k; ++a) keep[i * std::size_t(k) + std::size_t(a)] = 1;
   }
   return keep;
 }

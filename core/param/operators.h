@@ -30,11 +30,13 @@ inline double unwrapped(const Eigen::VectorXd& f, int i, int j, const Cut* cut, 
 // Per point i and neighbour slot a of cloud.neighbours(k): whether neighbour a lies on the same sheet of
 // the surface as i (1) or on another sheet that only passes close in space (0): the facing strand of a thin
 // tube or knot (knot1.off: the tube is ~4 spacings across, so a 30-neighbour ball holds its far wall and
-// the strand passing by), the other side of a thin wall. A neighbour is kept when its normal is within 90°
-// of i's and it is reached from i through the 8-nearest-neighbour graph without leaving i's k-ball and
-// without stepping between points whose normals are more than 60° apart. A neighbourhood whose normals all
-// agree within 25° and whose offsets all lie within 30° of the tangent plane is one sheet: no search.
-// Every operator here reads its neighbours through this mask, so a stencil never straddles two sheets.
+// the strand passing by), the other side of a thin wall. A neighbour is kept when it is reached from i
+// through the 8-nearest-neighbour graph without leaving i's k-ball and without stepping between points
+// whose normal lines are more than 60° apart (orientation is not trusted: MST orientation flips some
+// normals of irregular scans). A neighbourhood whose normal lines all agree within 25° and whose offsets
+// all lie within 30° of the tangent plane is one sheet: no search. A point reaching fewer than k/3 keeps all
+// its neighbours (no surface at this scale there; the topology stages report it). Every operator here
+// reads its neighbours through this mask, so a stencil does not straddle two sheets.
 std::vector<char> same_sheet_neighbours(const pointcloud::Cloud& cloud, int k);
 
 class GradientOperator {
