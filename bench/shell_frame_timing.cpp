@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/common/huge_pages.h"
 #include "core/common/log.h"
 #include "core/shell/shell.h"
 #include "tests/shell/cantilever_plate.h"
@@ -101,6 +102,9 @@ void run_case(const testing::CantileverPlate& model, const Case& c, int nodes, b
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As the pointshell program does (core/common/huge_pages.h): on these VMs a fresh 4 KiB page costs 10–40 µs,
+  // and the per-factorization buffers (the reduced matrix, CHOLMOD's transpose workspace) would pay it.
+  ps::enable_huge_pages(argv);
   const int nodes = argc > 1 ? std::atoi(argv[1]) : 500;
   const int linear_frames = argc > 2 ? std::atoi(argv[2]) : 200;
   const int nonlinear_frames = argc > 3 ? std::atoi(argv[3]) : 20;

@@ -50,21 +50,36 @@ Assembler::Assembler(MechanicsModel model, const Material& material, Kinematics 
   require(!model_.quadrature.empty(), "shell: the discretization has no quadrature points");
   const std::size_t nq = model_.quadrature.size();
   reference_.resize(nq);
-  tables_.resize(nq);
+  start_.assign(nq + 1, 0);
+  pair_start_.assign(nq + 1, 0);
+  weight_.resize(nq);
+  for (std::size_t q = 0; q < nq; ++q) {
+    const std::size_t m = model_.quadrature[q].shape.nodes.size();
+    start_[q + 1] = start_[q] + int(m);
+    pair_start_[q + 1] = pair_start_[q] + int(m * m);
+  }
+  node_.resize(std::size_t(start_.back()));
+  coef_.resize(5 * std::size_t(start_.back()));
   std::vector<std::vector<int>> columns(std::size_t(model_.nodes));  // node-level pattern, per column J
   for (std::size_t q = 0; q < nq; ++q) {
     const QuadraturePoint& qp = model_.quadrature[q];
     for (int I : qp.shape.nodes)
       require(I >= 0 && I < model_.nodes, "shell: quadrature point refers to a node that does not exist");
-    tables_[q] = shape_table(qp.shape);
+    const ShapeDerivs table = shape_table(qp.shape);
+    const int m = qp.shape.size();
+    std::copy(qp.shape.nodes.begin(), qp.shape.nodes.end(), node_.begin() + start_[q]);
+    double* c = coef_.data() + 5 * std::size_t(start_[q]);
+    for (int b = 0; b < 5; ++b)
+      for (int k = 0; k < m; ++k) c[b * m + k] = table(b + 1, k);
     Eigen::Matrix3Xd X = local_positions(model_, qp.shape.nodes, Eigen::VectorXd::Zero(dofs()));
     try {
-      reference_[q] = make_reference(gather_local(tables_[q], X), material_.nu);
+      reference_[q] = make_reference(gather_local(table, X), material_.nu);
     } catch (const Error& e) {
       throw Error(std::string(e.what()) + " (quadrature point " + std::to_string(q) + ", patch " +
                   std::to_string(qp.patch) + ", theta " + std::to_string(qp.theta.x()) + ", " +
                   std::to_string(qp.theta.y()) + ")");
     }
+    weight_[q] = qp.weight * reference_[q].frame.jacobian;
     for (int J : qp.shape.nodes)
       for (int I : qp.shape.nodes) columns[std::size_t(J)].push_back(I);
   }
@@ -88,16 +103,18 @@ Assembler::Assembler(MechanicsModel model, const Material& material, Kinematics 
         for (int r = 0; r < 3; ++r) *inner++ = 3 * I + r;
     }
   std::fill(pattern_.valuePtr(), pattern_.valuePtr() + pattern_.nonZeros(), 0.0);
-  scatter_.resize(nq);
+  stride_.resize(std::size_t(model_.nodes));
+  for (int J = 0; J < model_.nodes; ++J) stride_[std::size_t(J)] = 3 * int(columns[std::size_t(J)].size());
+  slot_.resize(std::size_t(pair_start_.back()));
   for (std::size_t q = 0; q < nq; ++q) {
     const auto& nodes = model_.quadrature[q].shape.nodes;
     const std::size_t m = nodes.size();
-    scatter_[q].resize(m * m);
+    int* slot = slot_.data() + pair_start_[q];
     for (std::size_t b = 0; b < m; ++b) {
       const auto& col = columns[std::size_t(nodes[b])];
       for (std::size_t a = 0; a < m; ++a) {
         const auto it = std::lower_bound(col.begin(), col.end(), nodes[a]);
-        scatter_[q][b * m + a] = 3 * int(it - col.begin());
+        slot[b * m + a] = outer[std::size_t(3 * nodes[b])] + 3 * int(it - col.begin());
       }
     }
   }
@@ -126,11 +143,12 @@ void Assembler::assemble_into(const Eigen::VectorXd& u, int order, AssemblyResul
     if (out.stiffness.nonZeros() != pattern_.nonZeros() || out.stiffness.rows() != dofs()) out.stiffness = pattern_;
     std::fill(out.stiffness.valuePtr(), out.stiffness.valuePtr() + out.stiffness.nonZeros(), 0.0);
   }
-  const int* outer = pattern_.outerIndexPtr();
   double* values = order >= 2 ? out.stiffness.valuePtr() : nullptr;
-  // Work storage sized once per call (no allocation per quadrature point).
+  double* grad = order >= 1 ? out.gradient.data() : nullptr;
+  const double* uu = u.data();
+  // Work storage for one point's six m×m component blocks, sized once per call.
   std::size_t mmax = 0;
-  for (const auto& qp : model_.quadrature) mmax = std::max(mmax, qp.shape.nodes.size());
+  for (std::size_t q = 0; q + 1 < start_.size(); ++q) mmax = std::max(mmax, std::size_t(start_[q + 1] - start_[q]));
   Eigen::Matrix<double, 5, Eigen::Dynamic> P(5, Eigen::Index(mmax)), D(5, Eigen::Index(mmax));
   Eigen::Matrix<double, Eigen::Dynamic, 5> DT(Eigen::Index(mmax), 5);
   Eigen::MatrixXd Krs[6];
@@ -138,63 +156,85 @@ void Assembler::assemble_into(const Eigen::VectorXd& u, int order, AssemblyResul
   // (r, s) component pairs with r ≤ s; the block (s, r) is the transpose (the Hessian is symmetric).
   static constexpr int pair_r[6] = {0, 0, 0, 1, 1, 2}, pair_s[6] = {0, 1, 2, 1, 2, 2};
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
-    const QuadraturePoint& qp = model_.quadrature[q];
-    const auto& nodes = qp.shape.nodes;
-    const ShapeDerivs& d = tables_[q];
-    const Eigen::Index m = Eigen::Index(nodes.size());
-    // y = Σ_k (φ_k,1 … φ_k,22) x_k with x_k = X̄_k + u_k, straight from the stored table.
+    const int m = start_[q + 1] - start_[q];
+    const int* nodes = node_.data() + start_[q];
+    const double* c = coef_.data() + 5 * std::size_t(start_[q]);  // row β: c[β m + k] = φ_k,β
+    // y = Σ_k (φ_k,1 … φ_k,22) x_k with x_k = X̄_k + u_k.
     Local y = Local::Zero();
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const int I = nodes[std::size_t(k)];
-      const Vec3 x = model_.reference[std::size_t(I)] + u.segment<3>(3 * I);
-      for (int b = 0; b < 5; ++b) y.segment<3>(3 * b) += d(b + 1, k) * x;
+    for (int k = 0; k < m; ++k) {
+      const int I = nodes[k];
+      const Vec3& X = model_.reference[std::size_t(I)];
+      const double x0 = X.x() + uu[3 * I], x1 = X.y() + uu[3 * I + 1], x2 = X.z() + uu[3 * I + 2];
+      for (int b = 0; b < 5; ++b) {
+        const double f = c[b * m + k];
+        y[3 * b] += f * x0;
+        y[3 * b + 1] += f * x1;
+        y[3 * b + 2] += f * x2;
+      }
     }
     const LocalEnergy e = local_energy(material_, reference_[q], y, kinematics_, order);
-    const double w = qp.weight * reference_[q].frame.jacobian;
+    const double w = weight_[q];
     out.membrane += w * e.membrane;
     out.bending += w * e.bending;
     if (!std::isfinite(e.membrane + e.bending))
       throw Error("shell: the strain energy is not finite at quadrature point " + std::to_string(q) +
                   " (the deformation has diverged)");
     if (order < 1) continue;
-    // Chain rule (kirchhoff_love.h): ∂E/∂x_k = Σ_b φ_k,b ∂E/∂y_b.
-    for (Eigen::Index k = 0; k < m; ++k) {
-      Vec3 g = Vec3::Zero();
-      for (int b = 0; b < 5; ++b) g += d(b + 1, k) * e.gradient.segment<3>(3 * b);
-      out.gradient.segment<3>(3 * nodes[std::size_t(k)]) += w * g;
+    // Chain rule (kirchhoff_love.h): ∂E/∂x_k = Σ_β φ_k,β ∂E/∂y_β.
+    const Local gw = w * e.gradient;
+    for (int k = 0; k < m; ++k) {
+      double g0 = 0, g1 = 0, g2 = 0;
+      for (int b = 0; b < 5; ++b) {
+        const double f = c[b * m + k];
+        g0 += f * gw[3 * b];
+        g1 += f * gw[3 * b + 1];
+        g2 += f * gw[3 * b + 2];
+      }
+      double* g = grad + 3 * nodes[k];
+      g[0] += g0;
+      g[1] += g1;
+      g[2] += g2;
     }
     if (order < 2) continue;
-    // K(3a+r, 3b+s) = Σ_{β,γ} φ_a,β φ_b,γ h(3β+r, 3γ+s): for each component pair (r, s) the n×n block
-    // K^{rs} = Dᵀ H^{rs} D with D the 5×n derivative rows and H^{rs} the 5×5 slice of h — two small dense
-    // products (Eigen's GEMM kernels) instead of a 3n×3n loop; six pairs by symmetry.
-    // Contiguous copies of D and Dᵀ; coefficient-based (lazy) products: at m ≈ 20–30 nodes the blocked GEMM
-    // path's packing costs more than the arithmetic (measured 19 → see BENCHMARKS.md µs per point).
-    D.leftCols(m) = d.bottomRows<5>();
-    DT.topRows(m) = D.leftCols(m).transpose();
+    // K(3a+r, 3b+s) = Σ_{β,γ} φ_a,β φ_b,γ h(3β+r, 3γ+s): for each component pair (r, s) the m×m block
+    // K^{rs} = Dᵀ H^{rs} D with D the 5×m derivative rows and H^{rs} the 5×5 slice of h; six pairs by symmetry
+    // (K^{sr} = K^{rsᵀ}).
+    // Coefficient-based (lazy) products: at m ≈ 20–30 nodes the blocked GEMM path's packing costs more than
+    // the arithmetic. (Computing only the a ≤ b blocks of one block column at a time halves the products but
+    // measured 20–30 % slower: short, unaligned loops and a scatter that jumps between columns.)
+    // Aligned column-major copies of D and Dᵀ: the lazy products vectorize on them (measured: on maps of the
+    // row-major coefficients Eigen falls back to a scalar loop, 4.5 → 6 µs per point).
+    DT.topRows(m) = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 5>>(c, m, 5);
+    D.leftCols(m) = DT.topRows(m).transpose();
     for (int p = 0; p < 6; ++p) {
       Eigen::Matrix<double, 5, 5> H;
       for (int b = 0; b < 5; ++b)
-        for (int c = 0; c < 5; ++c) H(b, c) = w * e.hessian(3 * b + pair_r[p], 3 * c + pair_s[p]);
+        for (int g = 0; g < 5; ++g) H(b, g) = w * e.hessian(3 * b + pair_r[p], 3 * g + pair_s[p]);
       P.leftCols(m).noalias() = H.lazyProduct(D.leftCols(m));
       Krs[p].topLeftCorner(m, m).noalias() = DT.topRows(m).lazyProduct(P.leftCols(m));
     }
-    const int* sc = scatter_[q].data();
+    const int* slot = slot_.data() + pair_start_[q];
+    const Eigen::Index ld = Krs[0].rows();
     // Column (b, s) of the point's block: rows (a, r) = K^{rs}(a, b), K^{rs} = (K^{sr})ᵀ for r > s.
-    for (Eigen::Index b = 0; b < m; ++b)
-      for (int s = 0; s < 3; ++s) {
-        double* col = values + outer[3 * nodes[std::size_t(b)] + s];
-        const int p0 = s == 0 ? 0 : s == 1 ? 1 : 2;  // (0, s)
-        const int p1 = s == 0 ? 1 : s == 1 ? 3 : 4;  // (1, s) or (s, 1)
-        const int p2 = s == 0 ? 2 : s == 1 ? 4 : 5;  // (2, s) or (s, 2)
-        const double* k0 = Krs[p0].data() + b * Krs[p0].rows();  // (0, s): K^{0s}(·, b)
-        for (Eigen::Index a = 0; a < m; ++a) {
-          double* dst = col + sc[b * m + a];
+    for (int b = 0; b < m; ++b) {
+      const int sJ = stride_[std::size_t(nodes[b])];
+      for (int s2 = 0; s2 < 3; ++s2) {
+        const int p0 = s2 == 0 ? 0 : s2 == 1 ? 1 : 2;  // (0, s)
+        const int p1 = s2 == 0 ? 1 : s2 == 1 ? 3 : 4;  // (1, s) or (s, 1)
+        const int p2 = s2 == 0 ? 2 : s2 == 1 ? 4 : 5;  // (2, s) or (s, 2)
+        const double* k0 = Krs[p0].data() + b * ld;    // K^{0s}(·, b)
+        const double* k1 = Krs[p1].data();
+        const double* k2 = Krs[p2].data();
+        double* col = values + s2 * sJ;
+        for (int a = 0; a < m; ++a) {
+          double* dst = col + slot[b * m + a];
           dst[0] += k0[a];
           // r = 1: pair (1, s) if s ≥ 1 (K^{1s}(a, b)), else (0, 1) transposed (K^{01}(b, a)).
-          dst[1] += s >= 1 ? Krs[p1](a, b) : Krs[p1](b, a);
-          dst[2] += s == 2 ? Krs[p2](a, b) : Krs[p2](b, a);
+          dst[1] += s2 >= 1 ? k1[a + b * ld] : k1[b + a * ld];
+          dst[2] += s2 == 2 ? k2[a + b * ld] : k2[b + a * ld];
         }
       }
+    }
   }
   out.seconds = log::now() - t0;
   if (order >= 2) seconds_per_point_ = out.seconds / double(model_.quadrature.size());
@@ -206,20 +246,21 @@ SparseMatrix Assembler::mass(bool lumped) const {
   std::fill(M.valuePtr(), M.valuePtr() + M.nonZeros(), 0.0);
   Eigen::VectorXd diag = Eigen::VectorXd::Zero(model_.nodes);
   double total = 0;
-  const int* outer = M.outerIndexPtr();
   for (std::size_t q = 0; q < model_.quadrature.size(); ++q) {
     const QuadraturePoint& qp = model_.quadrature[q];
     const auto& nodes = qp.shape.nodes;
-    const double w = rho_h * qp.weight * reference_[q].frame.jacobian;
+    const double w = rho_h * weight_[q];
     const std::size_t m = nodes.size();
     total += w;
+    const int* slot = slot_.data() + pair_start_[q];
     for (std::size_t b = 0; b < m; ++b) {
       const double pb = qp.shape.N[Eigen::Index(b)];
       diag[nodes[b]] += w * pb * pb;
       if (lumped) continue;
+      const int sJ = stride_[std::size_t(nodes[b])];
       for (int c = 0; c < 3; ++c) {
-        double* col = M.valuePtr() + outer[3 * nodes[b] + c];
-        for (std::size_t a = 0; a < m; ++a) col[scatter_[q][b * m + a] + c] += w * qp.shape.N[Eigen::Index(a)] * pb;
+        double* col = M.valuePtr() + c * sJ + c;
+        for (std::size_t a = 0; a < m; ++a) col[slot[b * m + a]] += w * qp.shape.N[Eigen::Index(a)] * pb;
       }
     }
   }

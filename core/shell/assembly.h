@@ -65,11 +65,18 @@ class Assembler {
   Material material_;
   Kinematics kinematics_;
   std::vector<ReferencePoint> reference_;
-  std::vector<ShapeDerivs> tables_;
   SparseMatrix pattern_;
-  // Per quadrature point, per (a, b) pair of local nodes: the offset of block (nodes[a], nodes[b]) inside
-  // column 3·nodes[b] + c, i.e. value index = outer[3 nodes[b] + c] + scatter + r.
-  std::vector<std::vector<int>> scatter_;
+  // What assembly reads per quadrature point, in flat arrays built once and read in order (no per-point heap
+  // blocks to chase; the shape values of the discretization stay untouched):
+  std::vector<int> start_;      // quadrature points + 1: point q's active nodes are node_[start_[q] .. start_[q + 1])
+  std::vector<int> node_;       // active node indices
+  std::vector<double> coef_;    // 5 m per point, row-major 5 × m: φ,1 φ,2 φ,11 φ,12 φ,22 of its m active nodes
+  std::vector<double> weight_;  // Gauss weight × reference area element |ā1 × ā2|
+  std::vector<int> pair_start_; // point q's m² slots start at slot_[pair_start_[q]]
+  // slot_[pair_start_[q] + b m + a]: value index of entry (3 node_a, 3 node_b) of the stiffness; entry
+  // (3 I + r, 3 J + s) of that 3×3 block is at slot + r + s · stride_[J] (columns 3J, 3J+1, 3J+2 have equal length).
+  std::vector<int> slot_;
+  std::vector<int> stride_;     // per node J: 3 × (nodes sharing a quadrature point with J)
   mutable double seconds_per_point_ = 0;
 };
 

@@ -87,7 +87,9 @@ struct EliminationGroup {
 struct ConstrainedSolver::Impl {
   Factor factor;
   Sparse matrix;  // what was factored (KKT, penalized or reduced), for the residual check
-  Sparse A;       // elimination: the unreduced matrix, for the multipliers
+  // Elimination: the rows of the unreduced matrix at the eliminated (pivot) dofs, in pivot order: the
+  // multipliers need (b − A x) there only (a copy of A and a full product per solve cost ~1 ms a frame).
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Ad;
   int n = 0;
   mutable bool checked = false;  // the first solve after a factorization checks its residual
 
@@ -313,7 +315,16 @@ void ConstrainedSolver::factorize(const Eigen::SparseMatrix<double>& A, bool sym
       impl_->Et = impl_->E.transpose();
       impl_->elimination_ready = true;
     }
-    impl_->A = A;
+    {
+      std::vector<Eigen::Triplet<double>> t;
+      for (int k = 0; k < A.outerSize(); ++k)
+        for (Sparse::InnerIterator it(A, k); it; ++it) {
+          const int ci = impl_->column[std::size_t(it.row())];
+          if (ci < 0) t.emplace_back(-1 - ci, k, it.value());
+        }
+      impl_->Ad.resize(impl_->E.rows(), n);
+      impl_->Ad.setFromTriplets(t.begin(), t.end());
+    }
     reduce(A, impl_->column, impl_->E, impl_->Et, impl_->matrix);
     const bool okf = impl_->factor.compute(impl_->matrix, symmetric);
     if (!okf)
@@ -385,11 +396,14 @@ Eigen::VectorXd ConstrainedSolver::solve(const Eigen::VectorXd& b) const {
 const Eigen::VectorXd& ConstrainedSolver::multipliers() const {
   if (impl_->lambda_stale) {
     // A x + Gᵀλ = b: at the pivot dofs of each group only that group's rows act, so λ_g = G_d⁻ᵀ (b − A x)_d.
-    const Eigen::VectorXd r = impl_->b - impl_->A * impl_->x;
+    const Eigen::VectorXd Ax = impl_->Ad * impl_->x;  // (A x) at the pivot dofs, in pivot order
     lambda_.setZero(G_.rows());
     for (const auto& g : impl_->groups) {
       Eigen::VectorXd rd(Eigen::Index(g.pivots.size()));
-      for (std::size_t k = 0; k < g.pivots.size(); ++k) rd[Eigen::Index(k)] = r[g.pivots[k]];
+      for (std::size_t k = 0; k < g.pivots.size(); ++k) {
+        const int d = g.pivots[k];
+        rd[Eigen::Index(k)] = impl_->b[d] - Ax[-1 - impl_->column[std::size_t(d)]];
+      }
       const Eigen::VectorXd l = g.GdT.solve(rd);
       for (std::size_t k = 0; k < g.rows.size(); ++k) lambda_[g.rows[k]] = l[Eigen::Index(k)];
     }

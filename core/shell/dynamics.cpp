@@ -11,6 +11,12 @@ namespace ps::shell {
 
 namespace {
 
+// Kept tangent (modified Newton): a new tangent's cost in residual-only iterations (stiffness assembly +
+// numeric factorization ≈ 12× force assembly + back-substitution at 500 nodes, quadratic and cubic; BENCHMARKS.md
+// "Frame timing"), and the most corrections one factor may make in a step before it is renewed.
+constexpr double kTangentCost = 12;
+constexpr int kMaxKept = 15;
+
 // Process CPU time (s): the split of a frame on a shared, loaded machine (wall time counts other jobs).
 double cpu_now() {
   timespec t{};
@@ -100,8 +106,11 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
   const int n = as_.dofs();
   if (s.u.size() != n) s.u = Eigen::VectorXd::Zero(n);
   if (s.v.size() != n) s.v = Eigen::VectorXd::Zero(n);
+  if (s.a.size() != n) {
+    s.a = Eigen::VectorXd::Zero(n);
+    s.has_acceleration = false;
+  }
   if (integ == Integrator::newmark && !s.has_acceleration) initial_acceleration(s, loads);
-  if (s.a.size() != n) s.a = Eigen::VectorXd::Zero(n);
 
   // Both integrators make a⁺ and v⁺ affine in u⁺:  a⁺ = c0 u⁺ − ã,  v⁺ = c1 u⁺ − ṽ, with ã, ṽ from the
   // previous state. Newmark (β, γ): a⁺ = (u⁺ − u − Δt v)/(βΔt²) − (1/2β − 1) a,  v⁺ = v + Δt((1−γ)a + γa⁺).
@@ -165,12 +174,22 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
     AssemblyResult& ar = assembly_;
     bool converged = false;
     double rel = 0, correction = 0;
-    // Start from the constant-velocity predictor u + Δt v (cuts a Newton iteration on smooth motion).
+    // Start from the constant-acceleration predictor: u + Δt v + Δt² a (backward Euler: u⁺ = u + Δt v + Δt² a⁺)
+    // or u + Δt v + ½Δt² a (Newmark), a being the state's acceleration when it has one (every step leaves one; a
+    // static solve does not), so a restored checkpoint continues exactly. On the default-scenario plate the residual left
+    // by the first correction comes from the membrane strain ½ δw,α δw,β of the bending correction δw, so a
+    // closer start pays quadratically: 34 → 23 of 40 frames refactor with a kept tangent, full Newton 3 → 2.6
+    // corrections per frame (BENCHMARKS.md "Frame timing").
     Eigen::VectorXd u = s.u + dt * s.v;
+    if (s.has_acceleration) u += (integ == Integrator::newmark ? 0.5 : 1.0) * dt * dt * s.a;
     const Eigen::VectorXd un = s.u;
     // Reactions Gᵀλ are whatever the constraints need: the residual is measured with them removed.
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(solver_.G().rows());
-    double previous = 0;  // residual of the previous iteration (contraction rate of a kept tangent)
+    // Contraction of the corrections (|du_k| / |du_k−1|): how fast a kept tangent converges, and the factor that
+    // turns the last correction into an estimate of the remaining error, ρ/(1 − ρ) |du| (a modified Newton
+    // iteration converges linearly, so a small correction alone does not mean a small error).
+    double previous_correction = 0, rate = 0;
+    int since_factor = 0;  // corrections made with the current factor in this step
     for (int it = 0;; ++it) {
       const LoadEvaluation f = loads.evaluate(as_, u, t1, true);
       // The residual first (forces only, order 1); the stiffness only when a new tangent is factored (at once
@@ -180,9 +199,15 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
       as_.assemble_into(u, tangent_now ? 2 : 1, ar);
       rep.assembly_seconds += ar.seconds;
       rep.assembly_cpu += cpu_now() - c;
-      Eigen::VectorXd inertia = M_ * (c0 * u - at_);
+      // Inertia and damping M a⁺ + C v⁺; with mass-proportional damping only (C = α_M M) one product with M.
+      Eigen::VectorXd inertia;
+      if (o_.damping_stiffness == 0) {
+        inertia.noalias() = M_ * ((c0 + o_.damping_mass * c1) * u - at_ - o_.damping_mass * vt_);
+      } else {
+        inertia.noalias() = M_ * (c0 * u - at_);
+        inertia.noalias() += C_ * (c1 * u - vt_);
+      }
       Eigen::VectorXd r = f.force - inertia - ar.gradient;
-      if (o_.damping_mass != 0 || o_.damping_stiffness != 0) r -= C_ * (c1 * u - vt_);
       Eigen::VectorXd req = r;
       if (lambda.size() > 0) req -= solver_.G().transpose() * lambda;
       // Scale-aware test (SI models: E·t ~ 1e8 N/m against forces of a few N): the residual relative to the
@@ -195,19 +220,27 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
       const double increment = (u - un).norm();
       log::detail("shell: step " + std::to_string(s.step + 1) + " Newton " + std::to_string(it) + " residual " +
                   std::to_string(rel) + " correction " + std::to_string(correction / std::max(increment, 1e-300)));
-      if (it > 0 && (rel <= o_.tolerance ||
-                     (rel <= std::sqrt(o_.tolerance) && correction <= 100 * o_.tolerance * increment))) {
+      // The error estimate: the correction itself for a quadratically converging (fresh) Newton, ρ/(1 − ρ) times
+      // it when a kept tangent converges linearly at ρ ≥ ½ (never looser than the plain correction test).
+      const double error = rate >= 1 ? HUGE_VAL : correction * std::max(1.0, rate / (1 - rate));
+      if (it > 0 && (rel <= o_.tolerance || (rel <= std::sqrt(o_.tolerance) && error <= 100 * o_.tolerance * increment))) {
         converged = true;
         break;
       }
       if (it >= o_.max_iterations) break;
-      // A kept tangent (reuse_tangent) serves while it contracts the residual fast (≤ ¼ per iteration from
-      // the second correction on: the first one of a bending step leaves the membrane strain ½w,α w,β of the
-      // linear deflection, ~0.8 of the load even with the exact tangent) and for at most 6 iterations;
-      // otherwise, or with reuse off, the exact tangent is assembled and factored (full Newton).
-      const bool fresh = !o_.reuse_tangent || !tangent_valid_ || (it >= 2 && rel > 0.25 * previous) || it >= 6 ||
-                         f.has_tangent;
-      previous = rel;
+      // A kept tangent (reuse_tangent, modified Newton) serves while finishing the step with it is predicted to
+      // cost less than a new tangent: at rate ρ the correction reaches the stopping size in
+      // k = log(goal / error) / log ρ more iterations; a new tangent costs `kTangentCost` residual iterations
+      // (stiffness assembly + factorization against force assembly + back-substitution, measured ≈ 12, see
+      // BENCHMARKS.md) plus the ~2 iterations a fresh Newton needs. The rate is measured from the second correction
+      // made with the factor on (the first correction of a bending step leaves the membrane strain ½w,α w,β of the
+      // linear deflection whatever the tangent). With reuse off, every iteration factors the exact tangent.
+      bool fresh = !o_.reuse_tangent || !tangent_valid_ || f.has_tangent;
+      if (!fresh && since_factor >= 2) {
+        const double goal = 100 * o_.tolerance * std::max(increment, 1e-300);
+        const double k = rate >= 1 ? HUGE_VAL : std::log(goal / std::max(error, goal)) / std::log(std::max(rate, 1e-300));
+        fresh = k > kTangentCost + 2 || since_factor >= kMaxKept;
+      }
       if (fresh) {
         if (!tangent_now) {
           c = cpu_now();
@@ -226,6 +259,9 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
         ++factorizations_;
         rep.refactored = true;
         tangent_valid_ = !f.has_tangent;
+        since_factor = 0;
+        previous_correction = 0;
+        rate = 0;
       }
       const double ts = log::now();
       c = cpu_now();
@@ -235,6 +271,9 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
       if (lambda.size() > 0) lambda = solver_.multipliers();  // r = T du + Gᵀλ: λ is the total reaction
       u += du;
       correction = du.norm();
+      if (since_factor >= 1 && previous_correction > 0) rate = correction / previous_correction;
+      previous_correction = correction;
+      ++since_factor;
       ++rep.iterations;
       if (!u.allFinite()) throw fail("the displacement is not finite", rel);
     }
@@ -247,6 +286,7 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
   s.v = c1 * s.u - vt_;
   s.time = t1;
   ++s.step;
+  s.has_acceleration = true;  // both integrators satisfy M a⁺ + C v⁺ + f_int(u⁺) = f(t⁺)
   loads.accept(as_, s.u);
   rep.seconds = log::now() - t0;
   return rep;

@@ -39,7 +39,8 @@ struct DynamicState {
   Eigen::VectorXd u, v, a;
   double time = 0;
   long step = 0;
-  bool has_acceleration = false;  // a consistent with (u, v, t) (Newmark's start needs it)
+  bool has_acceleration = false;  // a consistent with (u, v, t): set by every step; Newmark's start and the
+                                  // nonlinear predictor use it
 };
 
 struct StepReport {

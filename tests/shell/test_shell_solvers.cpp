@@ -132,6 +132,7 @@ TEST(ShellSolvers, NonlinearSiPlateConvergesAndMatchesKkt) {
   Cantilever c;
   Eigen::VectorXd u[3];
   Vec3 tip[3];
+  int refactored_kept = 0;
   const int steps = 20;  // to t = 0.1: the end of the ramp
   for (int k = 0; k < 3; ++k) {
     ShellOptions o = c.options(true, k == 0 ? KktSolver::lu : KktSolver::elimination, 120);
@@ -141,7 +142,9 @@ TEST(ShellSolvers, NonlinearSiPlateConvergesAndMatchesKkt) {
     int iterations = 0, refactored = 0;
     for (int step = 0; step < steps; ++step) {
       const StepReport r = s.step(0.005, Integrator::backward_euler);
-      EXPECT_LE(r.iterations, 8) << "step " << step + 1;
+      // Full Newton: 3 corrections per step; the kept tangent trades refactorizations for cheap linearly
+      // converging corrections (at most 15 with one factor, dynamics.cpp).
+      EXPECT_LE(r.iterations, k == 2 ? 18 : 4) << "step " << step + 1;
       EXPECT_LT(r.residual, 1e-4);
       iterations += r.iterations;
       refactored += r.refactored ? 1 : 0;
@@ -151,9 +154,11 @@ TEST(ShellSolvers, NonlinearSiPlateConvergesAndMatchesKkt) {
                 s.displacement(c.tip).z());
     u[k] = s.nodal_displacements();
     tip[k] = s.displacement(c.tip);
+    if (k == 2) refactored_kept = refactored;
   }
   EXPECT_LT(max_abs(u[1] - u[0]) / max_abs(u[0]), 1e-8);
   EXPECT_LT(max_abs(u[2] - u[0]) / max_abs(u[0]), 1e-5);  // converged to the Newton tolerance, not to roundoff
+  EXPECT_LE(refactored_kept, 14);  // of 20 steps (measured 11): the kept tangent does save factorizations
   // Against the linear model at the same time: small rotations (tip ~ 1.5 cm on 1 m), so the two agree closely.
   Shell lin(*c.shape.cloud, c.shape.param, c.options(false, KktSolver::elimination, 120));
   c.load(lin);
