@@ -255,16 +255,20 @@ void ShapeFunctions::collect(int patch, const Vec2& theta, std::vector<SupportNo
       // perpendicular seams far from it. Measured on the opened bunny: a point in the middle of one ear
       // cylinder's interval saw nodes of the other ear cylinder (reference fit error 3.7 % of the size
       // there at 767 nodes, not shrinking with more nodes). Kept: images whose path crosses m's side line
-      // within a support half width of its interval.
+      // within a support half width of its interval, and where the point reached lies within a support half
+      // width of m2's interval (the 10,000-point double torus at 1,600 nodes: a point at the corner of the
+      // big cylinder's slice and bottom saw nodes of the far handle through a bottom interval 3 away from
+      // it, reference fit error 0.4).
       const int ac = across_axis(m.side), al = along_axis(m.side);
       const double line = side_line(domain, m.side);
+      const double s2 = there[along_axis(m2.side)];
       for (std::size_t k = before; k < out.size();) {
         const Vec2& image = out[k].theta;
         const double den = image[ac] - theta[ac];
         const double t = std::abs(den) < 1e-300 ? 0.0 : std::clamp((line - theta[ac]) / den, 0.0, 1.0);
         const double s = theta[al] + t * (image[al] - theta[al]);
         const double reach = out[k].half_width.maxCoeff();
-        if (s < m.lo - reach || s > m.hi + reach)
+        if (s < m.lo - reach || s > m.hi + reach || s2 < m2.lo - reach || s2 > m2.hi + reach)
           out.erase(out.begin() + long(k));
         else
           ++k;

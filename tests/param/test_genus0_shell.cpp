@@ -124,8 +124,10 @@ TEST(Genus0Shell, DoubleTorusAt1600Nodes) {
   std::printf("nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", d.node_count(), d.fit.rms,
               d.fit.relative_rms, d.fit.max, d.fit.worst_point);
   EXPECT_LT(worst, 1e-8);
-  // Measured: 1,563 nodes, rms 0.15 % of the diagonal; the largest error (0.4, near a seam corner of the big
-  // cylinder) does not shrink with the node count (docs/param.md: open).
-  EXPECT_LT(d.fit.relative_rms, 0.005);
+  // Measured: 1,563 nodes, rms 0.056 % of the diagonal, largest error 0.14 (near the end of a top-seam
+  // interval of the big cylinder). With the corner search composing seams far from their intervals:
+  // rms 0.15 %, largest 0.4 (nodes of the far handle at the slice/bottom corner).
+  EXPECT_LT(d.fit.relative_rms, 0.002);
+  EXPECT_LT(d.fit.max, 0.3);
   EXPECT_GT(d.node_count(), 1400);
 }

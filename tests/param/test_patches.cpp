@@ -83,7 +83,10 @@ SeamReport seam_continuity(const pointcloud::Cloud& c, const param::Parameteriza
       const Vec2 inc(0.5 * (p.omega1[a] + p.omega1[std::size_t(b)]).dot(dx),
                      0.5 * (p.omega2[a] + p.omega2[std::size_t(b)]).dot(dx));
       const Vec2 direct = p.theta[std::size_t(b)] - p.theta[a] - inc;
-      if (p.patch[a] == p.patch[std::size_t(b)] && direct.norm() < 3 * c.spacing()) continue;
+      // Same patch and not across its slice (θ1 jumps by the period there): an interior pair, the business of
+      // the jump count in sides(), not of the seams.
+      const double P = p.patches[std::size_t(p.patch[a])].domain.sizes().x();
+      if (p.patch[a] == p.patch[std::size_t(b)] && std::abs(direct.x()) < 0.5 * P) continue;
       ++r.checked;
       double best = std::numeric_limits<double>::infinity();
       for (const auto& s : p.seams)
@@ -221,10 +224,14 @@ void expect_genus0_cylinders(const pointcloud::Cloud& c, const param::Parameteri
   // The map itself (not its decomposition) is off next to ragged rims (docs/param.md: θ disagrees with the
   // local ∫ω by 3-10 spacings at a few hundred of the bunny's 290k neighbour pairs there): pairs within 15
   // spacings of a rim are left out.
-  std::vector<char> near_rim(c.size(), 0);
+  std::vector<char> near_rim(c.size(), 0);  // and near the zeros
   for (const auto& loop : c.boundaries().loops)
     for (int i : loop)
       for (int j : c.tree().radius(c.position(std::size_t(i)), 15 * c.spacing())) near_rim[std::size_t(j)] = 1;
+  // Pairs straddling a zero join cylinders that meet only at the zero's image (the two ear cylinders):
+  // no seam glues them; points within 3 spacings of a zero are left out too.
+  for (int z : p.zeros)
+    for (int j : c.tree().radius(c.position(std::size_t(z)), 3 * c.spacing())) near_rim[std::size_t(j)] = 1;
   const SeamReport r = seam_continuity(c, p, near_rim);
   std::printf("%zu patches, %zu seams; seam pairs %d, unexplained %d, worst %.3g h; distortion mean %.4f p95 %.4f\n",
               p.patches.size(), p.seams.size(), r.checked, r.unexplained, r.worst / c.spacing(), p.distortion_mean,
