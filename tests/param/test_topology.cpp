@@ -468,3 +468,18 @@ TEST(Homology, TorusWithHolesHas2gPlusBMinus1Forms) {
     }
   }
 }
+
+// === femur.off (issue 3 acceptance 2, not met): its two handles are smaller than the sampling around them
+// (docs/param-topology.md, measured against the mesh), so the point Morse function cannot be fair there. It
+// must end in a clear error naming the counts, never in a wrong genus.
+TEST(Morse, FemurHandlesBelowTheSamplingAreAClearError) {
+  pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/femur.off").data.positions);
+  try {
+    auto p = param::parameterize(c);
+    ADD_FAILURE() << "femur parameterized with genus " << p.genus;
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Morse function is not fair"), std::string::npos) << what;
+    EXPECT_NE(what.find("other extrema"), std::string::npos) << what;
+  }
+}
