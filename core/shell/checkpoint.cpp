@@ -315,7 +315,8 @@ std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcl
     if (std::find(std::begin(known), std::end(known), tag) == std::end(known))
       throw Error(where + " holds a section '" + tag_name(tag) + "' this build does not know (written by a newer " +
                   "pointshell, or with fracture state this build cannot restore)");
-    sections.emplace(tag, In{body.p + body.at, std::size_t(len), 0, where + " section " + tag_name(tag)});
+    if (!sections.emplace(tag, In{body.p + body.at, std::size_t(len), 0, where + " section " + tag_name(tag)}).second)
+      throw Error(where + " is damaged (section '" + tag_name(tag) + "' appears twice)");
     body.at += std::size_t(len);
   }
   auto section = [&](std::uint32_t tag) -> In& {

@@ -20,11 +20,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string temp_path(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ps_checkpoint_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
+const fs::path& temp_dir() {
+  static const fs::path dir = fs::temp_directory_path() / ("ps_checkpoint_" + std::to_string(::getpid()));
+  return dir;
 }
+
+std::string temp_path(const std::string& name) {
+  fs::create_directories(temp_dir());
+  return (temp_dir() / name).string();
+}
+
+// Removes the test's files at exit.
+struct Cleanup : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(temp_dir(), ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const cleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
 
 std::string read_all(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
