@@ -133,7 +133,7 @@ int l_cracks(lua_State* L) {
 }
 
 // s:fracture_frames() → the updates in which cracks changed: {{step =, time =, nodes_before =, nodes_after =,
-// initiated =, grown =, arrested =, seconds =, rebuild_seconds =, max_stress =}, ...}
+// initiated =, grown =, arrested =, seconds =, cpu_seconds =, rebuild_seconds =, max_stress =}, ...}
 int l_fracture_frames(lua_State* L) {
   return guarded(L, "Shell:fracture_frames", [&] {
     check_max_args(L, 1);
@@ -154,6 +154,7 @@ int l_fracture_frames(lua_State* L) {
       set_field(L, "arrested", double(fr.arrested));
       set_field(L, "seams_crossed", double(fr.seams_crossed));
       set_field(L, "seconds", fr.seconds);
+      set_field(L, "cpu_seconds", fr.cpu_seconds);
       set_field(L, "rebuild_seconds", fr.rebuild_seconds);
       set_field(L, "max_stress", fr.max_stress);
       lua_rawseti(L, -2, ++row);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <set>
 
 #include "core/common/error.h"
@@ -13,6 +14,14 @@
 #include "core/shell/reference_surface.h"
 
 namespace ps::fracture {
+
+namespace {
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+}  // namespace
 
 void FractureOptions::check() const {
   require(threshold > 0 && std::isfinite(threshold), "fracture: threshold must be a positive stress (got " +
@@ -82,7 +91,7 @@ bool Fracture::crack_direction(const shell::Shell& shell, const shell::ShapeValu
 }
 
 FractureFrame Fracture::update(shell::Shell& shell) {
-  const double t0 = log::now();
+  const double t0 = log::now(), c0 = cpu_now();
   FractureFrame f;
   f.step = shell.state().step;
   f.time = shell.time();
@@ -129,8 +138,11 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       // straight mode-I crack wander 5° off its line over the plate).
       const int base_leaf = base_tree_.locate(patch, tip);
       const double ahead = base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : cell;
+      // Near a free side, half way to it (measured: probing at the tip itself stopped a tear 0.1 short of
+      // the far edge; the tip's own stress is the transparent blend of both faces).
       Vec2 probe = tip + ahead * out;
-      if (!domain_.patches[std::size_t(patch)].contains(probe)) probe = tip;
+      const BoxExit exit = exit_box(domain_.patches[std::size_t(patch)], tip, probe);
+      if (exit.exits) probe = tip + 0.5 * exit.s * ahead * out;
       shell::ShapeValues s;
       try {
         s = d.evaluate(patch, probe, 2);
@@ -229,13 +241,14 @@ FractureFrame Fracture::update(shell::Shell& shell) {
 
   if (f.initiated > 0 || f.grown > 0) rebuild(shell, &f);
   f.seconds = log::now() - t0;
+  f.cpu_seconds = cpu_now() - c0;
   if (f.initiated > 0 || f.grown > 0) {
     char buf[300];
     std::snprintf(buf, sizeof buf,
                   "fracture: step %ld (t = %.4g): %d cracks, %d new, %d tips grew, %d arrested, %d seam crossings; "
-                  "max σ1 %.3g (threshold %.3g); nodes %d -> %d; %.3g s (rebuild %.3g s)",
+                  "max σ1 %.3g (threshold %.3g); nodes %d -> %d; %.3g s, %.3g s CPU (rebuild %.3g s)",
                   f.step, f.time, int(cracks_.size()), f.initiated, f.grown, f.arrested, f.seams_crossed,
-                  f.max_stress, sc, f.nodes_before, f.nodes_after, f.seconds, f.rebuild_seconds);
+                  f.max_stress, sc, f.nodes_before, f.nodes_after, f.seconds, f.cpu_seconds, f.rebuild_seconds);
     log::info(buf);
   }
   frames_.push_back(f);
@@ -243,6 +256,24 @@ FractureFrame Fracture::update(shell::Shell& shell) {
 }
 
 namespace {
+
+// The smallest cell side the cloud can support per patch: children must still hold about two points each
+// (the reference fit needs every node to see cloud points; measured: a 4,000-point plate refined twice at a
+// corner failed with "node 671 influences no cloud point").
+std::vector<double> finest_cells(const param::Parameterization& param) {
+  std::vector<double> count(param.patches.size(), 0), out(param.patches.size(), 0);
+  for (int p : param.patch) count[std::size_t(p)] += 1;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const double area = param.patches[k].domain.volume();
+    out[k] = count[k] > 0 ? std::sqrt(2.0 * area / count[k]) : 0;
+  }
+  return out;
+}
+
+bool may_split(const shell::Quadtree& tree, int c, const std::vector<double>& finest) {
+  const shell::Cell& cell = tree.cell(c);
+  return cell.leaf() && cell.level < 12 && 0.5 * cell.size.minCoeff() >= finest[std::size_t(cell.patch)];
+}
 
 // rediscretize, splitting the leaves where the shape functions are degenerate (too few visible nodes
 // beside a crack) and trying again; a clear error when splitting cannot help.
@@ -279,8 +310,9 @@ shell::Discretization build_checked(const pointcloud::Cloud& cloud, const param:
         }
       }
       int split = 0;
+      const std::vector<double> finest = finest_cells(param);
       for (int c : bad)
-        if (c >= 0 && tree.cell(c).leaf() && tree.cell(c).level < 12) {
+        if (c >= 0 && may_split(tree, c, finest)) {
           tree.split(c);
           ++split;
         }
@@ -327,8 +359,9 @@ void Fracture::rebuild(shell::Shell& shell, FractureFrame* frame) {
         split.push_back(n.cell);
     }
   }
+  const std::vector<double> finest = finest_cells(*param_);
   for (int c : split)
-    if (tree.cell(c).leaf()) tree.split(c);
+    if (may_split(tree, c, finest)) tree.split(c);
 
   shell::DiscretizationOptions o = d.options;
   o.visibility = std::make_shared<CrackVisibility>(cracks_, domain_, to, reach);

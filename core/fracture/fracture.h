@@ -50,6 +50,7 @@ struct FractureFrame {
   bool rebuilt = false;
   double max_stress = 0;         // largest σ₁ over the node sites
   double seconds = 0;            // wall time of the update (stress, growth, refinement, rebuild, transfer)
+  double cpu_seconds = 0;        // process CPU time of the same (what BENCHMARKS compares on a shared machine)
   double rebuild_seconds = 0;
 };
 

@@ -54,6 +54,18 @@ void CrackVisibility::apply(int patch, const Vec2& theta, std::vector<shell::Sup
   const std::vector<SegmentView>& segs = view_.per_patch[std::size_t(patch)];
   if (segs.empty()) return;
   const double g = options_.gamma;
+  // An evaluation point on a crack line (Gauss points on a crack through a cell's middle, cloud points the
+  // crack runs through) belongs to the left side of that segment, as nodes do (below); seeing both sides
+  // would glue the faces there, seeing neither leaves it without nodes.
+  Vec2 at = theta;
+  for (const SegmentView& s : segs) {
+    const double len = (s.b - s.a).norm();
+    if (distance_to_segment(theta, s.a, s.b) <= 1e-9 * len) {
+      const Vec2 e = (s.b - s.a) / len;
+      at += 1e-7 * len * Vec2(-e.y(), e.x());
+      break;
+    }
+  }
   std::size_t kept = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     shell::SupportNode c = candidates[k];
@@ -68,14 +80,14 @@ void CrackVisibility::apply(int patch, const Vec2& theta, std::vector<shell::Sup
         xi += 1e-6 * cell * Vec2(-e.y(), e.x());
         break;
       }
-    const Eigen::AlignedBox2d box(xi.cwiseMin(theta), xi.cwiseMax(theta));
+    const Eigen::AlignedBox2d box(xi.cwiseMin(at), xi.cwiseMax(at));
     double t = 0;
     Vec2 grad = Vec2::Zero();
     Eigen::Matrix2d hess = Eigen::Matrix2d::Zero();
     bool crossed = false, invisible = false;
     for (const SegmentView& s : segs) {
       if (!box.intersects(s.box)) continue;
-      const SegmentHit h = intersect(xi, theta, s.a, s.b);
+      const SegmentHit h = intersect(xi, at, s.a, s.b);
       if (!h.hit) continue;
       crossed = true;
       const double len = (s.b - s.a).norm();
@@ -91,7 +103,7 @@ void CrackVisibility::apply(int patch, const Vec2& theta, std::vector<shell::Sup
       }
       // s_c along the crack as a function of θ: the crossing of the line θ_I → θ with the segment,
       // σ = ((θ_I − a) × (θ − θ_I)) / (e × (θ − θ_I)); both are linear in θ.
-      const Vec2 e = (s.b - s.a) / len, w = theta - xi, c1 = xi - s.a;
+      const Vec2 e = (s.b - s.a) / len, w = at - xi, c1 = xi - s.a;
       const double m = cross(e, w);
       if (!(std::abs(m) > 0)) continue;
       const double sigma = cross(c1, w) / m;
