@@ -133,6 +133,12 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     // The boundary forms' chart is one disk with b − 1 slits across which θ jumps: not a domain the shell
     // can use (material on both sides of a slit overlaps in the plane). Cut it into cylinders along the
     // critical level curves through its zeros instead (paper §3.2 steps 2-4, core/param/patches.h).
+    // The path sum's jumps sit on its tree's cut locus, not on the path cuts the cylinders are unwrapped
+    // across (the bunny: "not a cylinder"); say so instead.
+    require(o.integration == "least_squares",
+            "parameterize: integration = \"" + o.integration + "\" does not apply to genus 0 with " +
+                std::to_string(p.boundaries) + " boundaries: the patch decomposition unwraps θ across its path "
+                "cuts, which only the least-squares integration jumps across; leave integration out");
     const FormsChart fc = boundary_forms_map(cloud, lap, grad, loops, o.combine, o.solver, o.integration);
     decompose_boundary_forms(cloud, grad, fc, loops, PatchOptions{}, p);
     patched = true;

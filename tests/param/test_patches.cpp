@@ -278,5 +278,15 @@ TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
   // The same map as the single slit chart of session 2 up to translations per patch: mean 1.133, p95 1.211.
   EXPECT_LT(p.distortion_mean, 1.18);
   EXPECT_LT(p.distortion_p95, 1.3);
+  // The path-sum integration jumps on its tree's cut locus, which the cylinders are not unwrapped across:
+  // a clear error rather than "not a cylinder".
+  param::ParamOptions tree;
+  tree.integration = "tree";
+  try {
+    param::parameterize(c, tree);
+    ADD_FAILURE() << "integration = tree was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("least-squares"), std::string::npos) << e.what();
+  }
 }
 
