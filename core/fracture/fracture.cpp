@@ -168,6 +168,13 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       }
       double len = options_.speed > 0 ? options_.speed * (sig / sc) * dt * per_theta : cell * (sig / sc);
       len = std::min(len, options_.max_growth * cell);
+      // A tip that would stop within half an original cell of a side runs on to it: the sliver of ligament
+      // left is thinner than what the nodes resolve (measured: a tear stalled 0.003 short of the far edge).
+      {
+        const Vec2 u = cdir / per_theta;
+        const BoxExit near = exit_box(domain_.patches[std::size_t(patch)], tip, tip + (len + 0.5 * ahead) * u);
+        if (near.exits) len = std::max(len, near.s * (len + 0.5 * ahead) * (1 + 1e-9) + 1e-12);
+      }
       const Growth g = end == 0 ? grow_back(cracks_, k, domain_, cdir / per_theta, len)
                                 : grow_front(cracks_, k, domain_, cdir / per_theta, len);
       if (g.length > 0) ++f.grown;

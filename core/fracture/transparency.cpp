@@ -15,6 +15,11 @@ CrackVisibility::CrackVisibility(const std::vector<Crack>& cracks, const CrackDo
   require(options.opaque_length > 0 && std::isfinite(options.opaque_length), "fracture: opaque_length must be positive");
   require(options.gamma >= 1 && std::isfinite(options.gamma), "fracture: the transparency exponent must be ≥ 1");
   require(options.basis_order >= 1, "fracture: basis order must be ≥ 1");
+  for (const auto& segs : view_.per_patch) {
+    Eigen::AlignedBox2d box;  // empty
+    for (const SegmentView& s : segs) box.extend(s.box);
+    bounds_.push_back(box);
+  }
 }
 
 void CrackVisibility::adjust_nodes(std::vector<shell::Node>& nodes) const {
@@ -53,6 +58,10 @@ void CrackVisibility::apply(int patch, const Vec2& theta, std::vector<shell::Sup
   if (patch < 0 || std::size_t(patch) >= view_.per_patch.size()) return;
   const std::vector<SegmentView>& segs = view_.per_patch[std::size_t(patch)];
   if (segs.empty()) return;
+  // Most points are far from every crack: skip them when no node-to-point segment can reach one.
+  Eigen::AlignedBox2d reach(theta, theta);
+  for (const shell::SupportNode& c : candidates) reach.extend(c.theta);
+  if (!reach.intersects(bounds_[std::size_t(patch)])) return;
   const double g = options_.gamma;
   // An evaluation point on a crack line (Gauss points on a crack through a cell's middle, cloud points the
   // crack runs through) belongs to the left side of that segment, as nodes do (below); seeing both sides

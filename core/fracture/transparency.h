@@ -40,6 +40,7 @@ class CrackVisibility : public shell::Visibility {
 
  private:
   CrackView view_;
+  std::vector<Eigen::AlignedBox2d> bounds_;   // per patch: box of its crack segments (quick rejection)
   TransparencyOptions options_;
   mutable std::vector<double> cell_;   // per node: cell size (set by adjust_nodes)
 };
