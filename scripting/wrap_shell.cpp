@@ -174,6 +174,7 @@ int l_shell(lua_State* L) {
     obj->cloud = p.cloud;
     obj->param = p.param;
     obj->shell = std::make_unique<Shell>(*p.cloud, *p.param, o);
+    obj->shell->set_source(p.cloud, p.param);  // its checkpoints store them: ps.restore(path) needs no Param
     push_object(L, obj, kShell);
     return 1;
   });
@@ -526,18 +527,32 @@ int l_checkpoint(lua_State* L) {
   });
 }
 
-// ps.restore(path, p) -> Shell: the shell a checkpoint was taken of, on the Param p it was built on (same
-// cloud and parameterization, checked). Constant loads and every condition come back; a load given as a
-// function must be given again (same method, same selection) before the shell runs.
+// ps.restore(path [, p]) -> Shell, Param: the shell a checkpoint was taken of. Without p (the contract's
+// form) the cloud and parameterization come from the checkpoint (checked against its keys) and the second
+// result is a new Param holding them; with p, the Param it was built on (same cloud and parameterization,
+// checked), returned again. Constant loads and every condition come back; a load given as a function must be
+// given again (same method, same selection) before the shell runs.
 int l_restore(lua_State* L) {
   return guarded(L, "ps.restore", [&] {
     check_max_args(L, 2);
     const std::string path = check_string(L, 1, "path");
-    auto& p = check_object<ParamObject>(L, 2, kParamType, "p");
     auto obj = std::make_shared<ShellObject>();
-    obj->cloud = p.cloud;
-    obj->param = p.param;
-    obj->shell = shell::restore_checkpoint(path, *p.cloud, *p.param);
+    std::shared_ptr<ParamObject> param;
+    const bool alone = lua_isnoneornil(L, 2);  // before the results are pushed above the arguments
+    if (alone) {
+      shell::Restored r = shell::restore_checkpoint(path);
+      param = std::make_shared<ParamObject>();
+      param->cloud = std::move(r.cloud);
+      param->param = std::move(r.param);
+      obj->shell = std::move(r.shell);
+    } else {
+      auto& p = check_object<ParamObject>(L, 2, kParamType, "p");
+      param = std::make_shared<ParamObject>(p);
+      obj->shell = shell::restore_checkpoint(path, *p.cloud, *p.param);
+      obj->shell->set_source(p.cloud, p.param);
+    }
+    obj->cloud = param->cloud;
+    obj->param = param->param;
     // The render markers of the restored calls (functions add theirs when given again).
     for (const auto& c : obj->shell->setup_calls()) {
       if (c.kind == shell::SetupCall::Kind::fix || c.kind == shell::SetupCall::Kind::clamp)
@@ -548,7 +563,11 @@ int l_restore(lua_State* L) {
       }
     }
     push_object(L, obj, kShell);
-    return 1;
+    if (alone)
+      push_object(L, param, kParamType);
+    else
+      lua_pushvalue(L, 2);
+    return 2;
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <type_traits>
 
 #include "core/common/atomic_file.h"
@@ -18,15 +19,15 @@ constexpr std::uint32_t kVersion = 1;
 // directions cannot drift apart. Numbers, fixed-size Eigen vectors and Seam (fixed-size Eigen members)
 // are stored bytewise; vectors as a count and their elements; a Reader checks each count against a limit.
 struct Writer {
-  std::ofstream& s;
+  std::string& s;
   template <class T>
   void pod(const T& v) {
-    s.write(reinterpret_cast<const char*>(&v), sizeof(T));
+    s.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
   void vec(const std::vector<T>& v, std::uint64_t /*limit*/) {
     pod(std::uint64_t(v.size()));
-    if (!v.empty()) s.write(reinterpret_cast<const char*>(v.data()), std::streamsize(sizeof(T) * v.size()));
+    if (!v.empty()) s.append(reinterpret_cast<const char*>(v.data()), sizeof(T) * v.size());
   }
   template <class T>
   void size(const std::vector<T>& v, std::uint64_t /*limit*/) {
@@ -34,17 +35,23 @@ struct Writer {
   }
   void str(const std::string& t) {
     pod(std::uint64_t(t.size()));
-    s.write(t.data(), std::streamsize(t.size()));
+    s += t;
   }
 };
 
 struct Reader {
-  std::ifstream& s;
-  const std::string& path;
-  void fail() const { throw Error("load_param: " + path + " is truncated or damaged"); }
+  const std::string& s;
+  const std::string& what;  // "<path>" or the in-memory source's name, for messages
+  std::size_t at = 0;
+  [[noreturn]] void fail() const { throw Error("load_param: " + what + " is truncated or damaged"); }
+  void bytes(void* out, std::size_t n) {
+    if (s.size() - at < n) fail();
+    if (n > 0) std::memcpy(out, s.data() + at, n);
+    at += n;
+  }
   template <class T>
   void pod(T& v) {
-    if (!s.read(reinterpret_cast<char*>(&v), sizeof(T))) fail();
+    bytes(&v, sizeof(T));
   }
   template <class T>
   T pod() {
@@ -59,8 +66,10 @@ struct Reader {
   }
   template <class T>
   void vec(std::vector<T>& v, std::uint64_t limit) {
-    v.resize(count(limit));
-    if (!v.empty() && !s.read(reinterpret_cast<char*>(v.data()), std::streamsize(sizeof(T) * v.size()))) fail();
+    const std::uint64_t n = count(limit);
+    if (n * sizeof(T) > s.size() - at) fail();
+    v.resize(n);
+    bytes(v.data(), sizeof(T) * v.size());
   }
   template <class T>
   void size(std::vector<T>& v, std::uint64_t limit) {
@@ -68,7 +77,7 @@ struct Reader {
   }
   void str(std::string& t) {
     t.assign(count(1 << 20), '\0');
-    if (!t.empty() && !s.read(t.data(), std::streamsize(t.size()))) fail();
+    bytes(t.data(), t.size());
   }
 };
 
@@ -116,17 +125,50 @@ void fields(IO& io, P& p, std::uint64_t N) {
 }
 }  // namespace
 
+// The file's bytes and the in-memory form (param_bytes) are the same: magic, version, fingerprint, point
+// count, fields(), magic again (the trailer detects truncation).
+std::string param_bytes(const Parameterization& p) {
+  std::string bytes(kMagic);
+  Writer w{bytes};
+  w.pod(kVersion);
+  w.pod(p.fingerprint);
+  w.pod(std::uint64_t(p.theta.size()));
+  fields(w, p, p.theta.size());
+  bytes += kMagic;
+  return bytes;
+}
+
+Parameterization param_from_bytes(const std::string& bytes, const pointcloud::Cloud& cloud, const std::string& what) {
+  const std::size_t m = std::strlen(kMagic);
+  if (bytes.compare(0, m, kMagic) != 0)
+    throw Error("load_param: " + what + " is not a pointshell parameterization file");
+  Reader r{bytes, what, m};
+  const auto version = r.pod<std::uint32_t>();
+  require(version == kVersion, "load_param: " + what + " has format version " + std::to_string(version) +
+                                   ", this build reads version " + std::to_string(kVersion) + "; parameterize again");
+  Parameterization p;
+  p.fingerprint = r.pod<std::uint64_t>();
+  const auto n = r.pod<std::uint64_t>();
+  require(n == cloud.size() && p.fingerprint == cloud.fingerprint(),
+          "load_param: " + what + " was computed for another cloud (" + std::to_string(n) + " points, fingerprint " +
+              std::to_string(p.fingerprint) + "; this cloud has " + std::to_string(cloud.size()) + " points, fingerprint " +
+              std::to_string(cloud.fingerprint()) + "); parameterize this cloud instead");
+  const std::uint64_t N = n;
+  fields(r, p, N);
+  if (bytes.size() - r.at != m || bytes.compare(r.at, m, kMagic) != 0) r.fail();
+  require(p.theta.size() == N && p.patch.size() == N && p.lambda.size() == N, "load_param: " + what + " is incomplete");
+  for (int z : p.zeros) require(z >= 0 && std::uint64_t(z) < N, "load_param: " + what + " is damaged (zero index)");
+  for (int q : p.patch) require(q >= 0 && std::size_t(q) < p.patches.size(), "load_param: " + what + " is damaged (patch index)");
+  return p;
+}
+
 void save_param(const std::string& path, const Parameterization& p) {
+  const std::string bytes = param_bytes(p);
   write_atomically(path, [&](const std::string& tmp) {
     std::ofstream f(tmp, std::ios::binary);
     require(bool(f), "save: cannot write " + path);
-    Writer w{f};
-    f.write(kMagic, std::streamsize(std::strlen(kMagic)));
-    w.pod(kVersion);
-    w.pod(p.fingerprint);
-    w.pod(std::uint64_t(p.theta.size()));
-    fields(w, p, p.theta.size());
-    f.write(kMagic, std::streamsize(std::strlen(kMagic)));  // trailer: detects truncation
+    f.write(bytes.data(), std::streamsize(bytes.size()));
+    f.close();
     require(bool(f), "save: writing " + path + " failed");
   });
 }
@@ -134,27 +176,8 @@ void save_param(const std::string& path, const Parameterization& p) {
 Parameterization load_param(const std::string& path, const pointcloud::Cloud& cloud) {
   std::ifstream f(path, std::ios::binary);
   require(bool(f), "load_param: cannot open " + path);
-  char magic[sizeof(kMagic) - 1];
-  if (!f.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
-    throw Error("load_param: " + path + " is not a pointshell parameterization file");
-  Reader r{f, path};
-  const auto version = r.pod<std::uint32_t>();
-  require(version == kVersion, "load_param: " + path + " has format version " + std::to_string(version) +
-                                   ", this build reads version " + std::to_string(kVersion) + "; parameterize again");
-  Parameterization p;
-  p.fingerprint = r.pod<std::uint64_t>();
-  const auto n = r.pod<std::uint64_t>();
-  require(n == cloud.size() && p.fingerprint == cloud.fingerprint(),
-          "load_param: " + path + " was computed for another cloud (" + std::to_string(n) + " points, fingerprint " +
-              std::to_string(p.fingerprint) + "; this cloud has " + std::to_string(cloud.size()) + " points, fingerprint " +
-              std::to_string(cloud.fingerprint()) + "); parameterize this cloud instead");
-  const std::uint64_t N = n;
-  fields(r, p, N);
-  if (!f.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0) r.fail();
-  require(p.theta.size() == N && p.patch.size() == N && p.lambda.size() == N, "load_param: " + path + " is incomplete");
-  for (int z : p.zeros) require(z >= 0 && std::uint64_t(z) < N, "load_param: " + path + " is damaged (zero index)");
-  for (int q : p.patch) require(q >= 0 && std::size_t(q) < p.patches.size(), "load_param: " + path + " is damaged (patch index)");
-  return p;
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return param_from_bytes(bytes, cloud, path);
 }
 
 io::PointData param_point_data(const pointcloud::Cloud& cloud, const Parameterization& p) {

@@ -11,6 +11,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/log.h"
+#include "core/param/param_file.h"
 #include "core/shell/shell.h"
 
 namespace ps::shell {
@@ -21,7 +22,8 @@ constexpr char kMagic[] = "pointshell-checkpoint\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr std::uint32_t kKey = checkpoint_tag("KEY "), kOptions = checkpoint_tag("OPTS"),
                         kTree = checkpoint_tag("TREE"), kNodes = checkpoint_tag("NODE"),
-                        kCalls = checkpoint_tag("CALL"), kState = checkpoint_tag("STAT");
+                        kCalls = checkpoint_tag("CALL"), kState = checkpoint_tag("STAT"),
+                        kCloud = checkpoint_tag("CLOU"), kParam = checkpoint_tag("PARM");
 
 std::string tag_name(std::uint32_t tag) {
   std::string s(4, ' ');
@@ -263,6 +265,30 @@ void save_checkpoint(const std::string& path, const Shell& shell) {
     write_vector(o, s.u), write_vector(o, s.v), write_vector(o, s.a);
     body.section(kState, o);
   }
+  if (shell.source_cloud() && shell.source_param()) {
+    // Optional: the cloud (positions and unit normals, exact doubles) and the parameterization (param_file's
+    // bytes), so that restoring needs neither (restore_checkpoint(path)).
+    const pointcloud::Cloud& c = *shell.source_cloud();
+    const Points& normals = c.normals();
+    Out o;
+    o.u64(c.size());
+    for (const Vec3& x : c.positions()) o.vec3(x);
+    o.u64(normals.size());
+    for (const Vec3& n : normals) o.vec3(n);
+    body.section(kCloud, o);
+    // param_file's bytes carry the cloud's fingerprint; one made elsewhere than ps.parameterize (the tests'
+    // analytic ones) may leave it unset, and the key section ties it to this cloud anyway.
+    const param::Parameterization& p = *shell.source_param();
+    Out q;
+    if (p.fingerprint == shell.cloud_fingerprint()) {
+      q.str(param::param_bytes(p));
+    } else {
+      param::Parameterization keyed = p;
+      keyed.fingerprint = shell.cloud_fingerprint();
+      q.str(param::param_bytes(keyed));
+    }
+    body.section(kParam, q);
+  }
   write_atomically(path, [&](const std::string& tmp) {
     std::ofstream f(tmp, std::ios::binary);
     require(bool(f), "checkpoint: cannot write " + path);
@@ -282,48 +308,64 @@ void save_checkpoint(const std::string& path, const Shell& shell) {
   timer.set_extra(std::to_string(body.b.size()) + " bytes");
 }
 
-std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcloud::Cloud& cloud,
-                                          const param::Parameterization& param) {
-  log::ScopedTimer timer("shell: restore " + path, log::Level::normal);
-  const std::string where = "restore: " + path;
-  std::ifstream f(path, std::ios::binary);
-  require(bool(f), where + ": cannot open the file");
-  const std::string file((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (file.size() < kMagicSize || file.compare(0, kMagicSize, kMagic) != 0)
-    throw Error(where + " is not a pointshell checkpoint");
-  In head{file.data(), file.size(), kMagicSize, where};
-  const auto version = head.pod<std::uint32_t>();
-  require(version == kCheckpointVersion, where + " has checkpoint format version " + std::to_string(version) +
-                                             ", this build reads version " + std::to_string(kCheckpointVersion));
-  const std::uint64_t size = head.u64();
-  const std::size_t start = head.at;
-  if (size > file.size() || file.size() - start != size + 8 + kMagicSize)
-    throw Error(where + " is truncated (" + std::to_string(file.size()) + " bytes; the header announces " +
-                std::to_string(start + size + 8 + kMagicSize) + ")");
-  In tail{file.data(), file.size(), std::size_t(start + size), where};
-  if (tail.u64() != fnv1a(file.data() + start, std::size_t(size)) ||
-      file.compare(std::size_t(start + size + 8), kMagicSize, kMagic) != 0)
-    throw Error(where + " is damaged (its content does not match its checksum)");
+namespace {
 
-  // Sections.
-  std::map<std::uint32_t, In> sections;
-  In body{file.data() + start, std::size_t(size), 0, where};
-  while (body.at < body.n) {
-    const auto tag = body.pod<std::uint32_t>();
-    const std::uint64_t len = body.count(1);
-    const std::uint32_t known[] = {kKey, kOptions, kTree, kNodes, kCalls, kState};
-    if (std::find(std::begin(known), std::end(known), tag) == std::end(known))
-      throw Error(where + " holds a section '" + tag_name(tag) + "' this build does not know (written by a newer " +
-                  "pointshell, or with fracture state this build cannot restore)");
-    if (!sections.emplace(tag, In{body.p + body.at, std::size_t(len), 0, where + " section " + tag_name(tag)}).second)
-      throw Error(where + " is damaged (section '" + tag_name(tag) + "' appears twice)");
-    body.at += std::size_t(len);
+// A checkpoint file read and checked (magic, version, size, checksum) and split into its sections.
+class Checkpoint {
+ public:
+  explicit Checkpoint(const std::string& path) : where("restore: " + path) {
+    std::ifstream f(path, std::ios::binary);
+    require(bool(f), where + ": cannot open the file");
+    file.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    if (file.size() < kMagicSize || file.compare(0, kMagicSize, kMagic) != 0)
+      throw Error(where + " is not a pointshell checkpoint");
+    In head{file.data(), file.size(), kMagicSize, where};
+    const auto version = head.pod<std::uint32_t>();
+    require(version == kCheckpointVersion, where + " has checkpoint format version " + std::to_string(version) +
+                                               ", this build reads version " + std::to_string(kCheckpointVersion));
+    const std::uint64_t size = head.u64();
+    const std::size_t start = head.at;
+    if (size > file.size() || file.size() - start != size + 8 + kMagicSize)
+      throw Error(where + " is truncated (" + std::to_string(file.size()) + " bytes; the header announces " +
+                  std::to_string(start + size + 8 + kMagicSize) + ")");
+    In tail{file.data(), file.size(), std::size_t(start + size), where};
+    if (tail.u64() != fnv1a(file.data() + start, std::size_t(size)) ||
+        file.compare(std::size_t(start + size + 8), kMagicSize, kMagic) != 0)
+      throw Error(where + " is damaged (its content does not match its checksum)");
+    In body{file.data() + start, std::size_t(size), 0, where};
+    while (body.at < body.n) {
+      const auto tag = body.pod<std::uint32_t>();
+      const std::uint64_t len = body.count(1);
+      const std::uint32_t known[] = {kKey, kOptions, kTree, kNodes, kCalls, kState, kCloud, kParam};
+      if (std::find(std::begin(known), std::end(known), tag) == std::end(known))
+        throw Error(where + " holds a section '" + tag_name(tag) + "' this build does not know (written by a newer " +
+                    "pointshell, or with fracture state this build cannot restore)");
+      if (!sections.emplace(tag, In{body.p + body.at, std::size_t(len), 0, where + " section " + tag_name(tag)}).second)
+        throw Error(where + " is damaged (section '" + tag_name(tag) + "' appears twice)");
+      body.at += std::size_t(len);
+    }
   }
-  auto section = [&](std::uint32_t tag) -> In& {
+  Checkpoint(const Checkpoint&) = delete;
+  Checkpoint& operator=(const Checkpoint&) = delete;
+
+  bool has(std::uint32_t tag) const { return sections.count(tag) > 0; }
+  In& section(std::uint32_t tag) {
     auto it = sections.find(tag);
     if (it == sections.end()) throw Error(where + " is damaged (no section '" + tag_name(tag) + "')");
     return it->second;
-  };
+  }
+
+  const std::string where;
+
+ private:
+  std::string file;  // the sections point into it
+  std::map<std::uint32_t, In> sections;
+};
+
+std::unique_ptr<Shell> restore_shell(Checkpoint& ck, const pointcloud::Cloud& cloud,
+                                     const param::Parameterization& param) {
+  const std::string& where = ck.where;
+  auto section = [&](std::uint32_t tag) -> In& { return ck.section(tag); };
 
   In& key = section(kKey);
   const std::uint64_t fingerprint = key.u64(), points = key.u64(), pkey = key.u64();
@@ -413,9 +455,62 @@ std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcl
   state.a = st.doubles();
   st.done();
   shell->restore_state(state, last_dt, integrator, std::move(pending));
-  timer.set_extra("step " + std::to_string(state.step) + ", t = " + std::to_string(state.time) + ", " +
-                  std::to_string(shell->pending().size()) + " scheduled loads to give again");
   return shell;
+}
+
+void report(log::ScopedTimer& timer, const Shell& shell) {
+  timer.set_extra("step " + std::to_string(shell.state().step) + ", t = " + std::to_string(shell.state().time) +
+                  ", " + std::to_string(shell.pending().size()) + " scheduled loads to give again");
+}
+
+}  // namespace
+
+std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcloud::Cloud& cloud,
+                                          const param::Parameterization& param) {
+  log::ScopedTimer timer("shell: restore " + path, log::Level::normal);
+  Checkpoint ck(path);
+  auto shell = restore_shell(ck, cloud, param);
+  report(timer, *shell);
+  return shell;
+}
+
+Restored restore_checkpoint(const std::string& path) {
+  log::ScopedTimer timer("shell: restore " + path, log::Level::normal);
+  Checkpoint ck(path);
+  if (!ck.has(kCloud) || !ck.has(kParam))
+    throw Error(ck.where + " does not hold its cloud and parameterization (written by an older build or by a shell "
+                           "without a source): restore with the Param the shell was built on, ps.restore(path, p)");
+  In& key = ck.section(kKey);
+  const std::uint64_t fingerprint = key.u64();
+  key.at = 0;  // restore_shell reads the key section again
+
+  In& cs = ck.section(kCloud);
+  Points positions(std::size_t(cs.count(24)));
+  for (Vec3& x : positions) x = cs.vec3();
+  Points normals(std::size_t(cs.count(24)));
+  for (Vec3& n : normals) n = cs.vec3();
+  cs.done();
+  for (const Vec3& x : positions)
+    if (!x.allFinite()) cs.fail("a point that is not finite");
+  if (!normals.empty() && normals.size() != positions.size()) cs.fail("normals for another number of points");
+  Restored r;
+  r.cloud = std::make_shared<pointcloud::Cloud>(std::move(positions), std::move(normals));
+  require(r.cloud->fingerprint() == fingerprint,
+          ck.where + " is damaged (its stored cloud does not have the fingerprint of its key)");
+
+  In& ps_in = ck.section(kParam);
+  const std::string bytes = ps_in.str();
+  ps_in.done();
+  try {
+    r.param = std::make_shared<const param::Parameterization>(
+        param::param_from_bytes(bytes, *r.cloud, ck.where + " section PARM"));
+  } catch (const Error& e) {
+    throw Error(ck.where + ": its parameterization cannot be read back: " + e.what());
+  }
+  r.shell = restore_shell(ck, *r.cloud, *r.param);
+  r.shell->set_source(r.cloud, r.param);
+  report(timer, *r.shell);
+  return r;
 }
 
 }  // namespace ps::shell

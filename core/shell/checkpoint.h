@@ -1,5 +1,5 @@
 #pragma once
-// Shell checkpoints (lua-api.md: s:checkpoint(path), ps.restore(path, p): "resume a long run exactly").
+// Shell checkpoints (lua-api.md: s:checkpoint(path) ; ps.restore(path): "resume a long run exactly").
 //
 // A checkpoint does not store the discretization (shape values, quadrature, reference fit: megabytes that a
 // rebuild reproduces bit for bit); it stores what determines it and the state on it:
@@ -12,7 +12,13 @@
 //   - the setup calls in order (conditions and loads with their point selections and constant values; a
 //     load given as a function of time is stored as "scheduled": the script gives it again after restoring,
 //     and the shell refuses to run until it has), with the moments' unwrapping branches;
-//   - the state: time, step count, u, v, a, whether a is consistent, and the last step's dt and integrator.
+//   - the state: time, step count, u, v, a, whether a is consistent, and the last step's dt and integrator;
+//   - optionally (when the shell has a source, Shell::set_source, as every shell made by ps.shell or
+//     ps.restore has) the cloud, its positions and unit normals as exact doubles, and the parameterization as
+//     param_file.h's bytes (param_bytes): restore_checkpoint(path) rebuilds both from them (the cloud's
+//     fingerprint must equal the stored key), so the contract's one-argument ps.restore(path) needs no Param.
+//     The shell never reads normals, so their renormalization by the Cloud constructor (an ulp) changes nothing.
+//     restore_checkpoint(path, cloud, param) ignores these sections and checks the given ones against the keys.
 // With the same build, restore + M steps equals M more steps of the original run to roundoff (the kept
 // factorization of a linear run is recomputed; a kept nonlinear tangent, reuse_tangent, is refactored on the
 // first resumed step, so that case agrees to the Newton tolerance only).
@@ -52,5 +58,15 @@ void save_checkpoint(const std::string& path, const Shell& shell);
 // another cloud or parameterization, or when the rebuilt nodes differ from the stored ones.
 std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcloud::Cloud& cloud,
                                           const param::Parameterization& param);
+
+// The same from the checkpoint alone: the cloud and parameterization rebuilt from its optional sections (the
+// shell keeps them as its source). Throws ps::Error as above, and when the file has no such sections (a shell
+// without a source, or an older build: restore with the cloud and parameterization then).
+struct Restored {
+  std::shared_ptr<pointcloud::Cloud> cloud;
+  std::shared_ptr<const param::Parameterization> param;
+  std::unique_ptr<Shell> shell;
+};
+Restored restore_checkpoint(const std::string& path);
 
 }  // namespace ps::shell

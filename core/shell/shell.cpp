@@ -323,6 +323,16 @@ void Shell::restore_state(const DynamicState& state, double last_dt, Integrator 
   dynamics_.reset();  // the mass and the kept factorization are rebuilt on the next step
 }
 
+void Shell::set_source(std::shared_ptr<const pointcloud::Cloud> cloud,
+                       std::shared_ptr<const param::Parameterization> param) {
+  require(cloud && param, "shell: set_source needs a cloud and a parameterization");
+  require(cloud->size() == points_.size() && cloud->fingerprint() == cloud_fingerprint_ &&
+              parameterization_key(*param) == param_key_,
+          "shell: set_source with another cloud or parameterization than the shell was built on");
+  source_cloud_ = std::move(cloud);
+  source_param_ = std::move(param);
+}
+
 void Shell::checkpoint(const std::string& path) {
   save_checkpoint(path, *this);
   last_checkpoint_ = path;

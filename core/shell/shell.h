@@ -124,6 +124,12 @@ class Shell {
   const std::vector<SetupCall>& pending() const { return pending_; }
   double last_dt() const { return last_dt_; }
   Integrator last_integrator() const { return last_integrator_; }
+  // The cloud and parameterization the shell was built on, kept (shared) so that its checkpoints also store
+  // them and ps.restore(path) needs no Param (checkpoint.h); without a source a checkpoint holds their keys only.
+  // Throws ps::Error when they are not the ones the shell was built on (keys).
+  void set_source(std::shared_ptr<const pointcloud::Cloud> cloud, std::shared_ptr<const param::Parameterization> param);
+  const pointcloud::Cloud* source_cloud() const { return source_cloud_.get(); }
+  const param::Parameterization* source_param() const { return source_param_.get(); }
   // Restore: the state (sizes checked against the nodes), the last step's dt and integrator, and the
   // scheduled loads still to be given (a later force/moment/... call with the same kind and points fills one).
   void restore_state(const DynamicState& state, double last_dt, Integrator last_integrator,
@@ -202,6 +208,8 @@ class Shell {
   Integrator last_integrator_ = Integrator::backward_euler;
   std::string last_checkpoint_;
   std::uint64_t cloud_fingerprint_ = 0, param_key_ = 0;
+  std::shared_ptr<const pointcloud::Cloud> source_cloud_;
+  std::shared_ptr<const param::Parameterization> source_param_;
   long last_checkpoint_step_ = -1;
   double last_checkpoint_time_ = 0;
   std::vector<std::function<void(Shell&)>> history_;

@@ -1,6 +1,7 @@
--- s:checkpoint / ps.restore from a script (lua-api.md "resume a long run exactly"): with no argument a run
--- of 20 steps equals 10 steps, a checkpoint, ps.restore and 10 steps; with an argument, one bad case (the
--- CLI tests expect its error message and exit code 1).
+-- s:checkpoint / ps.restore from a script (lua-api.md "s:checkpoint(path) ; ps.restore(path) -- resume a long
+-- run exactly"): with no argument a run of 20 steps equals 10 steps, a checkpoint, ps.restore(path) (the
+-- contract's one-argument form: cloud and parameterization come from the file) and 10 steps; "with_param" the
+-- same with ps.restore(path, p); otherwise one bad case (the CLI tests expect its message and exit code 1).
 local case = ps.args[1]
 local c = ps.shapes.plate{width = 1, height = 0.5, n = 1200}
 local p = ps.parameterize(c)
@@ -18,11 +19,27 @@ local function model()
 end
 os.execute("mkdir -p ckpt")
 
-if case == nil then
+if case == nil or case == "with_param" then
   local s = model()
   s:run{dt = 0.002, steps = 10, integrator = "newmark", checkpoint = {path = "ckpt/run.ckpt", every = 5}}
   s:run{dt = 0.002, steps = 10, integrator = "newmark"}
-  local r = ps.restore("ckpt/run.ckpt", p)
+  local r, rp
+  if case == nil then
+    r, rp = ps.restore("ckpt/run.ckpt")
+    -- The Param rebuilt from the file: the same points and θ as the one the shell was built on.
+    local c2 = rp:cloud()
+    assert(c2:count() == c:count(), string.format("restored cloud has %d points, not %d", c2:count(), c:count()))
+    for _, i in ipairs({1, tip, c:count()}) do
+      local x, y = c:position(i), c2:position(i)
+      local t1, t2, tq = p:theta(i)
+      local u1, u2, uq = rp:theta(i)
+      assert(x[1] == y[1] and x[2] == y[2] and x[3] == y[3] and t1 == u1 and t2 == u2 and tq == uq,
+             "restored point " .. i .. " differs")
+    end
+  else
+    r, rp = ps.restore("ckpt/run.ckpt", p)
+    assert(rawequal(rp, p), "ps.restore(path, p) returns p as its second value")
+  end
   local info = r:info()
   assert(info.step == 10 and info.pending == 1 and info.integrator == "newmark" and info.dt == 0.002,
          string.format("restored step %d, %d pending, %s dt %g", info.step, info.pending, info.integrator, info.dt))
@@ -33,7 +50,8 @@ if case == nil then
   local diff = math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2)
   assert(diff <= 1e-12 * math.abs(a[3]) and math.abs(a[3]) > 1e-6,
          string.format("resumed tip %.17g, straight run %.17g", b[3], a[3]))
-  print(string.format("resumed exactly: tip uz %.9g after %d steps", b[3], r:info().step))
+  print(string.format("resumed exactly (%s): tip uz %.9g after %d steps",
+                      case == nil and "ps.restore(path)" or "ps.restore(path, p)", b[3], r:info().step))
 elseif case == "pending" then
   local s = model()
   s:run{dt = 0.002, steps = 2}

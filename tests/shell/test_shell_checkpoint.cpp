@@ -71,23 +71,48 @@ VecSchedule corner_load() {
   return [](double t) { return Vec3(0, 0, -2.0 * std::min(t / 0.1, 1.0)); };
 }
 
+// A shell's source is shared: the same points and normals.
+std::shared_ptr<const pointcloud::Cloud> shared_copy(const pointcloud::Cloud& c) {
+  return std::make_shared<const pointcloud::Cloud>(c.positions(), c.normals());
+}
+
 // N steps, checkpoint, M steps; then restore, give the scheduled load again, M steps: the same state.
-void resume_exactly(bool nonlinear, Integrator integrator, int N, int M, double dt) {
+// alone: the shell has its source, and the restore rebuilds the cloud and parameterization from the file alone
+// (lua-api.md's one-argument ps.restore(path)).
+void resume_exactly(bool nonlinear, Integrator integrator, int N, int M, double dt, bool alone = false) {
   const auto& c = cantilever();
   ShellOptions o = c.options(nonlinear, 120);
   Shell s(*c.shape.cloud, c.shape.param, o);
+  if (alone) s.set_source(shared_copy(*c.shape.cloud), std::make_shared<const param::Parameterization>(c.shape.param));
   c.load(s);
   RunOptions run;
   run.dt = dt;
   run.integrator = integrator;
   run.steps = N;
   s.run(run);
-  const std::string path = temp_path(nonlinear ? "nonlinear.ckpt" : "linear.ckpt");
+  const std::string path = temp_path(std::string(nonlinear ? "nonlinear" : "linear") + (alone ? "_alone" : "") + ".ckpt");
   s.checkpoint(path);
   run.steps = M;
   s.run(run);
 
-  std::unique_ptr<Shell> r = restore_checkpoint(path, *c.shape.cloud, c.shape.param);
+  std::unique_ptr<Shell> r;
+  if (alone) {
+    Restored back = restore_checkpoint(path);
+    // The rebuilt cloud and parameterization are the originals: positions and θ bit for bit.
+    ASSERT_TRUE(back.cloud && back.param && back.shell);
+    EXPECT_EQ(back.cloud->positions(), c.shape.cloud->positions());
+    EXPECT_EQ(back.cloud->fingerprint(), c.shape.cloud->fingerprint());
+    EXPECT_EQ(back.param->theta, c.shape.param.theta);
+    EXPECT_EQ(back.param->patch, c.shape.param.patch);
+    EXPECT_EQ(parameterization_key(*back.param), parameterization_key(c.shape.param));
+    ASSERT_EQ(back.cloud->normals().size(), c.shape.cloud->size());
+    for (std::size_t i = 0; i < c.shape.cloud->size(); ++i)
+      ASSERT_LT((back.cloud->normals()[i] - c.shape.cloud->normals()[i]).norm(), 1e-15) << "normal " << i;
+    EXPECT_EQ(back.shell->source_cloud(), back.cloud.get());  // its own checkpoints store them again
+    r = std::move(back.shell);
+  } else {
+    r = restore_checkpoint(path, *c.shape.cloud, c.shape.param);
+  }
   EXPECT_EQ(r->state().step, N);
   EXPECT_NEAR(r->time(), N * dt, 1e-15);
   EXPECT_EQ(r->last_dt(), dt);
@@ -114,6 +139,10 @@ void resume_exactly(bool nonlinear, Integrator integrator, int N, int M, double 
 }  // namespace
 
 TEST(Checkpoint, LinearNewmarkRunResumesExactly) { resume_exactly(false, Integrator::newmark, 12, 12, 0.01); }
+
+TEST(Checkpoint, LinearNewmarkRunResumesExactlyWithoutParam) {
+  resume_exactly(false, Integrator::newmark, 12, 12, 0.01, true);
+}
 
 TEST(Checkpoint, NonlinearBackwardEulerRunResumesExactly) {
   resume_exactly(true, Integrator::backward_euler, 4, 4, 0.02);
@@ -224,6 +253,14 @@ TEST(Checkpoint, BadFilesAreClearErrors) {
   param::Parameterization moved = c.shape.param;
   moved.theta[7].x() += 1e-9;
   EXPECT_NE(error_of([&] { restore_checkpoint(good, *c.shape.cloud, moved); }).find("another parameterization"),
+            std::string::npos);
+
+  // Without a source the checkpoint holds only the keys: the file alone cannot be restored, and says how.
+  EXPECT_NE(error_of([&] { restore_checkpoint(good); }).find("does not hold its cloud and parameterization"),
+            std::string::npos);
+  // A source must be the one the shell was built on.
+  EXPECT_NE(error_of([&] { s.set_source(shared_copy(*other.shape.cloud), std::make_shared<const param::Parameterization>(other.shape.param)); })
+                .find("another cloud or parameterization"),
             std::string::npos);
 
   // A write that cannot happen is an error and leaves what was there.
