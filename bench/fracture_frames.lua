@@ -16,10 +16,10 @@ local function case(nodes, refine, label)
   s:fix(c:select(function(x) return math.abs(math.abs(x) - W / 2) < 1e-9 end), "z")
   s:fix({c:nearest{-W / 2, 0, 0}}, "xy")
   s:fix({c:nearest{W / 2, 0, 0}}, "y")
-  local function pull(sign) return function(time) return {sign * 0.75 * sigma_c * W * t * math.min(time / 0.05, 1), 0, 0} end end
+  local function pull(sign) return function(time) return {sign * 0.9 * sigma_c * W * t * math.min(time / 0.05, 1), 0, 0} end end
   s:force(left, pull(-1))
   s:force(right, pull(1))
-  local b, a = c:nearest{0, -W / 2, 0}, c:nearest{0, -0.4 * W, 0}
+  local b, a = c:nearest{0, -W / 2, 0}, c:nearest{0, -0.35 * W, 0}
   local u0, v0, patch = p:theta(b)
   local u1, v1 = p:theta(a)
   s:fracture{threshold = sigma_c, refine = refine, max_cracks = 1, cracks = {{patch = patch, points = {{u0, v0}, {u1, v1}}}}}

@@ -1,5 +1,5 @@
 -- 401: a notched plate torn apart (paper §4.3, Figs. 9 and 11): both edges are pulled with forces ramped to
--- 0.75 of the critical stress (held only against rigid motion); a crack grows from the notch perpendicular to
+-- 0.9 of the critical stress (held only against rigid motion); a crack grows from the notch perpendicular to
 -- the load, nodes are inserted along it (Fig. 9b), the model is rebuilt each time it grows, and it arrests at
 -- the far edge. Writes the crack pattern in the parameter plane and the stress on the deformed surface.
 -- Run:  pointshell scripts/401_plate_tear.lua [out_dir]
@@ -16,14 +16,14 @@ local edges = c:select(function(x, y) return math.abs(math.abs(x) - W / 2) < 1e-
 s:fix(edges, "z")
 s:fix({c:nearest{-W / 2, 0, 0}}, "xy")
 s:fix({c:nearest{W / 2, 0, 0}}, "y")
--- Ramped to 0.75 σc: the plate would hold; the notch's concentration does not.
+-- Ramped to 0.9 σc: the plate would hold; the notch's concentration does not.
 local ramp = 0.05
-local function pull(sign) return function(time) return {sign * 0.75 * sigma_c * W * t * math.min(time / ramp, 1), 0, 0} end end
+local function pull(sign) return function(time) return {sign * 0.9 * sigma_c * W * t * math.min(time / ramp, 1), 0, 0} end end
 s:force(left, pull(-1))
 s:force(right, pull(1))
 
--- The notch: from the bottom edge's midpoint a tenth of the way up, in the plate's own θ coordinates.
-local bottom, above = c:nearest{0, -W / 2, 0}, c:nearest{0, -0.4 * W, 0}
+-- The notch: from the bottom edge's midpoint 0.15 of the way up, in the plate's own θ coordinates.
+local bottom, above = c:nearest{0, -W / 2, 0}, c:nearest{0, -0.35 * W, 0}
 local u0, v0, patch = p:theta(bottom)
 local u1, v1 = p:theta(above)
 -- One crack (a single tear, Fig. 11): under a fixed force the ligament's net stress passes σc once the tear is
