@@ -89,7 +89,12 @@ int l_fracture(lua_State* L) {
     }
     lua_pop(L, 1);
     auto f = fracture::enable_fracture(*obj.shell, obj.cloud, obj.param, o);
-    for (const Seed& s : seeds) f->add_crack(*obj.shell, s.patch, s.points);
+    try {
+      for (const Seed& s : seeds) f->add_crack(*obj.shell, s.patch, s.points);
+    } catch (...) {
+      obj.shell->set_after_step({});  // a bad seed turns fracture off again (seeds before it stay cut)
+      throw;
+    }
     obj.fracture = f;
     obj.domain_lines = [f] { return f->polylines(); };
     return 0;

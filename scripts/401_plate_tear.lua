@@ -26,6 +26,14 @@ s:force(right, pull(1))
 local bottom, above = c:nearest{0, -W / 2, 0}, c:nearest{0, -0.35 * W, 0}
 local u0, v0, patch = p:theta(bottom)
 local u1, v1 = p:theta(above)
+-- Option tables are checked: unknown names and a missing threshold are errors naming them.
+local ok, err = pcall(s.fracture, s, {threshold = sigma_c, treshold = 1})
+assert(not ok and err:find("treshold"), "an unknown fracture option was accepted")
+ok, err = pcall(s.fracture, s, {secondary = 2})
+assert(not ok and err:find("threshold"), "fracture without a threshold was accepted")
+ok, err = pcall(s.fracture, s, {threshold = sigma_c, cracks = {{patch = 1, points = {{u0, v0}, {5, 5}}}}})
+assert(not ok and err:find("outside"), "a crack outside the patch was accepted: " .. tostring(err))
+assert(#s:cracks() == 0)
 -- One crack (a single tear, Fig. 11): under a fixed force the ligament's net stress passes σc once the tear is
 -- about a third across, and the max-stress rule then starts cracks all over it (docs/fracture.md).
 s:fracture{threshold = sigma_c, secondary = 1.5, refine = 1, max_cracks = 1,
