@@ -75,6 +75,11 @@ elseif case == "not_checkpoint" then
   f:write("not a checkpoint\n")
   f:close()
   ps.restore("ckpt/text.ckpt", p)
+elseif case == "fractured" then
+  -- Cracks are not stored yet: a checkpoint of a shell with fracture on is refused, not written half-useful.
+  local s = model()
+  s:fracture{threshold = 1e12}
+  s:checkpoint("ckpt/fractured.ckpt")
 elseif case == "bad_refine" then
   ps.shell(p, {nodes = 100, refine = {{point = tip, levels = 3}, {levels = 2}}})
 else
