@@ -18,9 +18,9 @@ if(TARGET ps_shell)
   # param-genus0: the genus-0 (bunny) and genus-2 patch decompositions through the shell discretization.
   pointshell_gtest(test_param_genus0_shell DATA
     SOURCES test_genus0_shell.cpp
-    LIBS ps_param ps_shell)
+    LIBS ps_param ps_shell ps_test_bunny)
 endif()
 # param-genus0: the patch decomposition on genus 0 with b >= 3 and closed genus 2 (sides, seams, layout).
 pointshell_gtest(test_param_patches DATA
   SOURCES test_patches.cpp
-  LIBS ps_param)
+  LIBS ps_param ps_test_bunny)

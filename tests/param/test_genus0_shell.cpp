@@ -8,47 +8,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <string>
 
-#include "core/io/read_points.h"
 #include "core/param/parameterize.h"
 #include "core/pointcloud/shapes.h"
 #include "core/shell/discretization.h"
 #include "core/shell/shell.h"
+#include "tests/pointcloud/opened_bunny.h"
 
 using namespace ps;
 
-namespace {
-
-// scripts/lib/fig4.lua's opening of bunny00.off (see tests/param/test_patches.cpp).
-pointcloud::Cloud opened_bunny(double* size_out) {
-  pointcloud::Cloud bunny(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/bunny00.off").data.positions);
-  Eigen::AlignedBox3d box;
-  for (std::size_t i = 0; i < bunny.size(); ++i) box.extend(bunny.position(i));
-  const double size = box.diagonal().norm();
-  *size_out = size;
-  auto highest = [&](const Vec3* away) {
-    Vec3 best = Vec3::Zero();
-    double by = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < bunny.size(); ++i) {
-      const Vec3& q = bunny.position(i);
-      if ((!away || (q - *away).norm() > 0.2 * size) && q.y() > by) best = q, by = q.y();
-    }
-    return best;
-  };
-  const Vec3 ear1 = highest(nullptr), ear2 = highest(&ear1);
-  const double r = 0.04 * size;
-  pointcloud::Cloud opened = bunny.cut_hole(ear1, r).cut_hole(ear2, r);
-  const Vec3 bottom = opened.position(std::size_t(opened.nearest(Vec3(box.center().x(), box.min().y(), box.center().z()))));
-  return opened.cut_hole(bottom, 2 * r);
-}
-
-}  // namespace
-
 TEST(Genus0Shell, OpenedBunnyHasNoFold) {
   double size = 0;
-  const pointcloud::Cloud c = opened_bunny(&size);
+  const pointcloud::Cloud c = test::opened_bunny(&size);
   const param::Parameterization p = param::parameterize(c);
   ASSERT_EQ(p.patches.size(), 3u);
   shell::ShellOptions o;

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "core/common/error.h"
-#include "core/io/read_points.h"
 #include "core/param/parameterize.h"
 #include "core/pointcloud/shapes.h"
+#include "tests/pointcloud/opened_bunny.h"
 
 using namespace ps;
 namespace shapes = ps::pointcloud::shapes;
@@ -246,33 +246,9 @@ void expect_genus0_cylinders(const pointcloud::Cloud& c, const param::Parameteri
 
 }  // namespace
 
-namespace {
-// The paper's Fig. 4 opening (scripts/lib/fig4.lua): holes at the two ear tips (the highest point, and the
-// highest point a fifth of the model away from it; y is up), radius 0.04 of the diagonal, and at the bottom.
-pointcloud::Cloud opened_bunny() {
-  pointcloud::Cloud bunny(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/bunny00.off").data.positions);
-  Eigen::AlignedBox3d box;
-  for (std::size_t i = 0; i < bunny.size(); ++i) box.extend(bunny.position(i));
-  const double size = box.diagonal().norm();
-  auto highest = [&](const Vec3* away) {
-    Vec3 best = Vec3::Zero();
-    double by = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < bunny.size(); ++i) {
-      const Vec3& q = bunny.position(i);
-      if ((!away || (q - *away).norm() > 0.2 * size) && q.y() > by) best = q, by = q.y();
-    }
-    return best;
-  };
-  const Vec3 ear1 = highest(nullptr), ear2 = highest(&ear1);
-  const double r = 0.04 * size;
-  pointcloud::Cloud opened = bunny.cut_hole(ear1, r).cut_hole(ear2, r);
-  const Vec3 bottom = opened.position(std::size_t(opened.nearest(Vec3(box.center().x(), box.min().y(), box.center().z()))));
-  return opened.cut_hole(bottom, 2 * r);
-}
-}  // namespace
 
 TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
-  const pointcloud::Cloud c = opened_bunny();
+  const pointcloud::Cloud c = test::opened_bunny();
   auto p = param::parameterize(c);
   expect_genus0_cylinders(c, p, 3);
   // The same map as the single slit chart of session 2 up to translations per patch: mean 1.133, p95 1.211.

@@ -4,6 +4,7 @@
 #include "core/io/read_points.h"
 #include "core/pointcloud/cloud.h"
 #include "core/pointcloud/shapes.h"
+#include "tests/pointcloud/opened_bunny.h"
 
 namespace ps::pointcloud {
 
@@ -56,26 +57,7 @@ TEST(Boundary, RealModels) {
 
 TEST(Boundary, BunnyOpenedAtEarsAndBottom) {
   // The paper's Fig. 4: the bunny opened at the two ear tips and at the bottom has 3 boundaries.
-  Cloud b = load("bunny00.off");
-  Vec3 lo = Vec3::Constant(1e9), hi = -lo;
-  for (const Vec3& p : b.positions()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  double size = (hi - lo).norm();
-  // Ear tips: the highest point, and the highest point at least a fifth of the model away from it.
-  auto highest = [&](const Cloud& c, const Vec3* away) {
-    int best = -1;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      if (away && (c.position(i) - *away).norm() < 0.2 * size) continue;
-      if (best < 0 || c.position(i).y() > c.position(std::size_t(best)).y()) best = int(i);
-    }
-    return c.position(std::size_t(best));
-  };
-  Vec3 ear1 = highest(b, nullptr), ear2 = highest(b, &ear1);
-  Vec3 bottom = (lo + hi) / 2;
-  bottom.y() = lo.y();
-  double r = 0.04 * size;
-  Cloud opened = b.cut_hole(ear1, r).cut_hole(ear2, r);
-  bottom = opened.position(std::size_t(opened.nearest(bottom)));
-  opened = opened.cut_hole(bottom, 2 * r);
+  const Cloud opened = test::opened_bunny();
   EXPECT_EQ(opened.boundaries().loops.size(), 3u);
 }
 
