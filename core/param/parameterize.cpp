@@ -93,7 +93,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
   }
   stages.mark("topology");
   p.forms = 2 * p.genus + std::max(p.boundaries - 1, 0);  // paper §3.1: 2g + (b - 1); 2g when closed
-  log::detail("parameterize: genus " + std::to_string(p.genus) + ", " + std::to_string(p.boundaries) + " boundaries, " +
+  log::detail("parameterize: genus " + std::to_string(p.genus) + ", " + std::to_string(p.boundaries) + (p.boundaries == 1 ? " boundary, " : " boundaries, ") +
               std::to_string(p.forms) + " forms");
 
   // === 3-4. Forms, combination, integration, domain
@@ -162,7 +162,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
   stages.mark("conformal factor and distortion");
   p.seconds = log::now() - stages.start;
   timer.set_extra(std::to_string(n) + " points, genus " + std::to_string(p.genus) + ", " +
-                  std::to_string(p.boundaries) + " boundaries, distortion mean " + std::to_string(p.distortion_mean));
+                  std::to_string(p.boundaries) + (p.boundaries == 1 ? " boundary" : " boundaries") + ", distortion mean " + std::to_string(p.distortion_mean));
   return p;
 }
 
