@@ -5,7 +5,7 @@
 // time, so a loaded machine inflates it less than wall time) and the split between assembly,
 // factorization and solve.
 //
-//   build-*/tests/shell/shell_frame_timing [nodes=500] [linear frames=200] [nonlinear frames=20]
+//   build/tests/bench/shell_frame_timing [nodes=500] [linear frames=200] [nonlinear frames=20]
 //
 // Single-threaded: nothing in ps_shell spawns threads (Eigen without OpenMP, CHOLMOD without TBB/OpenMP
 // for these sizes); run it with `taskset -c 0` to pin it to one core.

@@ -5,11 +5,6 @@ pointshell_gtest(test_param_core
 pointshell_gtest(test_param_topology DATA
   SOURCES test_topology.cpp
   LIBS ps_param)
-# param-speed: benchmark program, not a test (issue 3 acceptance 5): pointshell vs CGAL LSCM / discrete
-# conformal map on the same disk model; run by hand, see docs/BENCHMARKS.md.
-add_executable(param_vs_cgal ${PROJECT_SOURCE_DIR}/bench/param_vs_cgal.cpp)
-target_link_libraries(param_vs_cgal PRIVATE ps_param CGAL::CGAL pointshell_warnings)
-target_compile_definitions(param_vs_cgal PRIVATE CGAL_EIGEN3_ENABLED POINTSHELL_TEST_DATA="${POINTSHELL_TEST_DATA}")
 # The genus-2 patches through the shell discretization (only when the shell stage is built).
 if(TARGET ps_shell)
   pointshell_gtest(test_param_patches_shell
