@@ -18,7 +18,8 @@ set(POINTSHELL_STAGES "param;shell;fracture;render" CACHE STRING "Pipeline stage
 
 # Warnings as an interface target, linked PRIVATE by every project target.
 add_library(pointshell_warnings INTERFACE)
-target_compile_options(pointshell_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+# Partial aggregate initialization ({kind, points}) is used on purpose: the members left out keep their defaults.
+target_compile_options(pointshell_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 include(cmake/Dependencies.cmake)
 
