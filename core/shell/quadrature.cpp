@@ -7,6 +7,22 @@
 
 namespace ps::shell {
 
+namespace {
+// P_n(x) by the three-term recurrence and P_n'(x) = n (x P_n − P_{n−1}) / (x² − 1) (|x| < 1).
+struct Legendre {
+  double p, dp;
+};
+Legendre legendre(int n, double x) {
+  double p0 = 1, p1 = x;
+  for (int k = 2; k <= n; ++k) {
+    const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+    p0 = p1;
+    p1 = p2;
+  }
+  return {p1, n * (x * p1 - p0) / (x * x - 1)};
+}
+}  // namespace
+
 GaussRule gauss_legendre(int n) {
   require(n >= 1 && n <= 64, "shell: quadrature order must be in 1..64 (got " + std::to_string(n) + ")");
   GaussRule rule;
@@ -16,32 +32,13 @@ GaussRule gauss_legendre(int n) {
   const double pi = 3.14159265358979323846;
   for (int i = 0; i < (n + 1) / 2; ++i) {
     double x = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 1;
     for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      const double pn = n == 1 ? x : p1;
-      const double pm = n == 1 ? 1 : p0;
-      dp = n * (x * pn - pm) / (x * x - 1);
-      const double dx = pn / dp;
+      const Legendre l = legendre(n, x);
+      const double dx = l.p / l.dp;
       x -= dx;
       if (std::abs(dx) < 1e-16) break;
     }
-    {
-      double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      const double pn = n == 1 ? x : p1;
-      const double pm = n == 1 ? 1 : p0;
-      dp = n * (x * pn - pm) / (x * x - 1);
-    }
+    const double dp = legendre(n, x).dp;
     const double w = 2 / ((1 - x * x) * dp * dp);
     rule.x[std::size_t(i)] = -x;
     rule.x[std::size_t(n - 1 - i)] = x;
