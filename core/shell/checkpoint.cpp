@@ -75,7 +75,7 @@ struct Out {
 struct In {
   const char* p;
   std::size_t n, at = 0;
-  std::string what;  // "restore: <path> section XXXX"
+  std::string what;  // names the section in errors, e.g. "restore: run.ckpt section NODE"
   [[noreturn]] void fail(const std::string& why) const { throw Error(what + " is damaged (" + why + ")"); }
   template <class T>
   T pod() {

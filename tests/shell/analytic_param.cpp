@@ -39,6 +39,16 @@ AnalyticShape plate(double width, double height, int n, unsigned seed) {
   return s;
 }
 
+std::vector<int> plate_edge(const pointcloud::Cloud& plate, double width, double height) {
+  std::vector<int> edge;
+  for (std::size_t i = 0; i < plate.size(); ++i) {
+    const Vec3& x = plate.position(i);
+    if (std::abs(std::abs(x.x()) - width / 2) < 1e-9 || std::abs(std::abs(x.y()) - height / 2) < 1e-9)
+      edge.push_back(int(i));
+  }
+  return edge;
+}
+
 AnalyticShape cylindrical_panel(double radius, double length, double angle_deg, int n, unsigned seed) {
   AnalyticShape s;
   pointcloud::Cloud c = pointcloud::shapes::cylindrical_panel(radius, length, angle_deg, {n, seed});

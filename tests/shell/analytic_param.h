@@ -5,6 +5,7 @@
 // plate split into two patches glued by a seam (translation or point reflection).
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "core/common/types.h"
 #include "core/param/parameterization.h"
@@ -21,6 +22,8 @@ struct AnalyticShape {
 
 // z = 0, x ∈ [−w/2, w/2], y ∈ [−h/2, h/2]; θ = (x, y), λ = 1.
 AnalyticShape plate(double width, double height, int n, unsigned seed = 1);
+// The points of such a plate on its edge |x| = w/2 or |y| = h/2 (the generator samples the edge exactly).
+std::vector<int> plate_edge(const pointcloud::Cloud& plate, double width, double height);
 // Points (x, R sin φ, R cos φ), |φ| ≤ angle/2, x ∈ [−L/2, L/2]; θ = (x, Rφ), λ = 1.
 AnalyticShape cylindrical_panel(double radius, double length, double angle_deg, int n, unsigned seed = 1);
 // Axis z, z ∈ [−L/2, L/2]; θ = (Rφ, z), φ ∈ [0, 2π); seam: side θ1 max glued to side θ1 min.

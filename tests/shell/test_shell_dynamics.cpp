@@ -22,10 +22,10 @@ struct Plate {
 
 Plate plate(int points) {
   Plate p{ps::shell::testing::plate(1.0, 1.0, points), {}, -1};
+  p.edge = ps::shell::testing::plate_edge(*p.shape.cloud, 1.0, 1.0);
   double best = 1e9;
   for (std::size_t i = 0; i < p.shape.cloud->size(); ++i) {
     const Vec3& x = p.shape.cloud->position(i);
-    if (std::abs(std::abs(x.x()) - 0.5) < 1e-9 || std::abs(std::abs(x.y()) - 0.5) < 1e-9) p.edge.push_back(int(i));
     if (x.norm() < best) best = x.norm(), p.centre = int(i);
   }
   return p;

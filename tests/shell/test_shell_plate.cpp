@@ -26,10 +26,10 @@ struct PlateCase {
 
 PlateCase make_plate(int points) {
   PlateCase c{ps::shell::testing::plate(1.0, 1.0, points), {}, {}, -1};
+  c.edge = ps::shell::testing::plate_edge(*c.shape.cloud, 1.0, 1.0);
   double best = 1e9;
   for (std::size_t i = 0; i < c.shape.cloud->size(); ++i) {
     const Vec3& x = c.shape.cloud->position(i);
-    if (std::abs(std::abs(x.x()) - 0.5) < 1e-9 || std::abs(std::abs(x.y()) - 0.5) < 1e-9) c.edge.push_back(int(i));
     if (x.norm() < best) {
       best = x.norm();
       c.centre_point = int(i);

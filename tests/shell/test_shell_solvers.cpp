@@ -38,11 +38,7 @@ double max_abs(const Eigen::VectorXd& v) { return v.cwiseAbs().maxCoeff(); }
 TEST(ShellSolvers, EliminationEqualsKktStatic) {
   // Simply supported square plate under pressure, linear: one solve each way.
   auto p = ps::shell::testing::plate(1.0, 1.0, 1500);
-  std::vector<int> edge;
-  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
-    const Vec3& x = p.cloud->position(i);
-    if (std::abs(std::abs(x.x()) - 0.5) < 1e-9 || std::abs(std::abs(x.y()) - 0.5) < 1e-9) edge.push_back(int(i));
-  }
+  const std::vector<int> edge = ps::shell::testing::plate_edge(*p.cloud, 1.0, 1.0);
   Eigen::VectorXd u[2];
   for (int k = 0; k < 2; ++k) {
     ShellOptions o;
@@ -67,11 +63,7 @@ TEST(ShellSolvers, EliminationMultipliersEqualKktReactions) {
   // The reactions of a clamped plate: λ from G_d⁻ᵀ(b − A x)_d against the KKT unknowns, and their resultant
   // balances the applied load (vertical equilibrium: Σ reactions = total pressure force).
   auto p = ps::shell::testing::plate(1.0, 1.0, 1500);
-  std::vector<int> edge;
-  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
-    const Vec3& x = p.cloud->position(i);
-    if (std::abs(std::abs(x.x()) - 0.5) < 1e-9 || std::abs(std::abs(x.y()) - 0.5) < 1e-9) edge.push_back(int(i));
-  }
+  const std::vector<int> edge = ps::shell::testing::plate_edge(*p.cloud, 1.0, 1.0);
   ShellOptions o;
   o.material.E = 1e7;
   o.material.thickness = 0.01;
