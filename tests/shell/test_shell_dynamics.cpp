@@ -8,6 +8,7 @@
 
 #include "core/shell/shell.h"
 #include "tests/shell/analytic_param.h"
+#include "tests/shell/shell_options.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -32,15 +33,8 @@ Plate plate(int points) {
 }
 
 ShellOptions options(int nodes, int quadrature) {
-  ShellOptions o;
-  o.material.E = 1e7;
-  o.material.nu = 0.3;
-  o.material.thickness = 0.01;
+  ShellOptions o = ps::shell::testing::kl_options(1e7, 0.3, 0.01, nodes, Basis::cubic, quadrature);
   o.material.density = 1000;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
-  o.discretization.basis = Basis::cubic;
-  o.discretization.quadrature_order = quadrature;
   return o;
 }
 

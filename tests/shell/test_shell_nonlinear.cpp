@@ -9,6 +9,7 @@
 #include "core/common/log.h"
 #include "core/shell/shell.h"
 #include "tests/shell/analytic_param.h"
+#include "tests/shell/shell_options.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -35,15 +36,7 @@ Strip strip(double length, int points) {
 }
 
 ShellOptions strip_options(int nodes) {
-  ShellOptions o;
-  o.material.E = 1.2e6;
-  o.material.nu = 0.0;
-  o.material.thickness = 0.1;
-  o.nonlinear = true;
-  o.discretization.target_nodes = nodes;
-  o.discretization.basis = Basis::cubic;
-  o.discretization.quadrature_order = 4;
-  return o;
+  return ps::shell::testing::kl_options(1.2e6, 0.0, 0.1, nodes, Basis::cubic, 4, /*nonlinear=*/true);
 }
 
 int env_int(const char* name, int fallback) { return std::getenv(name) ? std::atoi(std::getenv(name)) : fallback; }

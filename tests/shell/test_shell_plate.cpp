@@ -12,6 +12,7 @@
 
 #include "core/shell/shell.h"
 #include "tests/shell/analytic_param.h"
+#include "tests/shell/shell_options.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -42,17 +43,9 @@ PlateCase make_plate(int points) {
 int accuracy_nodes(int fallback) { return std::getenv("PS_PLATE_NODES") ? std::atoi(std::getenv("PS_PLATE_NODES")) : fallback; }
 
 ShellOptions plate_options(int nodes) {
-  ShellOptions o;
-  o.material.E = 1e7;
-  o.material.nu = 0.3;
-  o.material.thickness = 0.01;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
   // Kirchhoff–Love needs second derivatives: the quadratic MLS basis gets them to O(h) only and a clamped
   // plate comes out 4 % stiff at 900 nodes; the cubic basis is within 0.2 % at 400 (docs/shell.md).
-  o.discretization.basis = Basis::cubic;
-  o.discretization.quadrature_order = 5;
-  return o;
+  return ps::shell::testing::kl_options(1e7, 0.3, 0.01, nodes, Basis::cubic, 5);
 }
 
 // The clamped edge moment scaled by the supports' reactions (docs/shell.md "Moments"). The MLS moment at an

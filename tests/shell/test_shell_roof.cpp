@@ -12,6 +12,7 @@
 #include "core/shell/shell.h"
 #include "core/pointcloud/shapes.h"
 #include "tests/shell/analytic_param.h"
+#include "tests/shell/shell_options.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -32,14 +33,7 @@ double roof(int nodes, int quadrature, Basis basis, int points, double* seconds)
     if (d < best) best = d, mid = int(i);
   }
   EXPECT_LT(best, 0.5);  // a cloud point of the free edge close to its midpoint (w is flat there)
-  ShellOptions o;
-  o.material.E = 4.32e8;
-  o.material.nu = 0.0;
-  o.material.thickness = 0.25;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
-  o.discretization.basis = basis;
-  o.discretization.quadrature_order = quadrature;
+  const ShellOptions o = ps::shell::testing::kl_options(4.32e8, 0.0, 0.25, nodes, basis, quadrature);
   Shell s(*shape.cloud, shape.param, o);
   s.fix(ends, "yz");
   s.surface_load([](double) { return Vec3(0, 0, -90); });
@@ -110,15 +104,7 @@ double base_cell(const param::Parameterization& param, int nodes) {
 }
 
 ShellOptions pinch_options(int nodes, int quadrature) {
-  ShellOptions o;
-  o.material.E = 3e6;
-  o.material.nu = 0.3;
-  o.material.thickness = 3;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
-  o.discretization.basis = Basis::cubic;
-  o.discretization.quadrature_order = quadrature;
-  return o;
+  return ps::shell::testing::kl_options(3e6, 0.3, 3, nodes, Basis::cubic, quadrature);
 }
 
 Pinch pinched(int base_nodes, int levels, double rings, int quadrature) {

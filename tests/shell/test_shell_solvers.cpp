@@ -15,6 +15,7 @@
 
 #include "core/shell/shell.h"
 #include "tests/shell/cantilever_plate.h"
+#include "tests/shell/shell_options.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -41,12 +42,7 @@ TEST(ShellSolvers, EliminationEqualsKktStatic) {
   const std::vector<int> edge = ps::shell::testing::plate_edge(*p.cloud, 1.0, 1.0);
   Eigen::VectorXd u[2];
   for (int k = 0; k < 2; ++k) {
-    ShellOptions o;
-    o.material.E = 1e7;
-    o.material.thickness = 0.01;
-    o.nonlinear = false;
-    o.discretization.target_nodes = 200;
-    o.discretization.basis = Basis::cubic;
+    ShellOptions o = ps::shell::testing::kl_options(1e7, 0.3, 0.01, 200, Basis::cubic, 3);
     o.kkt = k == 0 ? KktSolver::lu : KktSolver::elimination;
     Shell s(*p.cloud, p.param, o);
     s.fix(edge, "xyz");
@@ -64,12 +60,7 @@ TEST(ShellSolvers, EliminationMultipliersEqualKktReactions) {
   // balances the applied load (vertical equilibrium: Σ reactions = total pressure force).
   auto p = ps::shell::testing::plate(1.0, 1.0, 1500);
   const std::vector<int> edge = ps::shell::testing::plate_edge(*p.cloud, 1.0, 1.0);
-  ShellOptions o;
-  o.material.E = 1e7;
-  o.material.thickness = 0.01;
-  o.nonlinear = false;
-  o.discretization.target_nodes = 150;
-  o.discretization.basis = Basis::quadratic;
+  const ShellOptions o = ps::shell::testing::kl_options(1e7, 0.3, 0.01, 150, Basis::quadratic, 3);
   Shell s(*p.cloud, p.param, o);
   s.fix(edge, "xyz");
   s.pressure([](double) { return -2.0; });
