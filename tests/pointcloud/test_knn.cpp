@@ -10,18 +10,34 @@
 #include "core/pointcloud/knn.h"
 
 namespace ps::pointcloud {
+namespace {
+
+Points random_cube(std::size_t n, std::mt19937& g) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Points pts(n);
+  for (auto& p : pts) p = Vec3(u(g), u(g), u(g));
+  return pts;
+}
+
+// Every point but `skip` as (squared distance to x, index), nearest first.
+std::vector<std::pair<double, int>> brute_force(const Points& pts, const Vec3& x, int skip = -1) {
+  std::vector<std::pair<double, int>> all;
+  for (int i = 0; i < int(pts.size()); ++i)
+    if (i != skip) all.emplace_back((pts[std::size_t(i)] - x).squaredNorm(), i);
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+}  // namespace
 
 TEST(Knn, AgreesWithBruteForce) {
   std::mt19937 g(3);
   std::uniform_real_distribution<double> u(-1, 1);
-  Points pts(2000);
-  for (auto& p : pts) p = Vec3(u(g), u(g), u(g));
+  const Points pts = random_cube(2000, g);
   KdTree tree(pts);
   for (int q = 0; q < 50; ++q) {
     Vec3 x(u(g), u(g), u(g));
-    std::vector<std::pair<double, int>> all;
-    for (int i = 0; i < int(pts.size()); ++i) all.emplace_back((pts[i] - x).squaredNorm(), i);
-    std::sort(all.begin(), all.end());
+    const std::vector<std::pair<double, int>> all = brute_force(pts, x);
     std::vector<int> got = tree.knn(x, 12);
     ASSERT_EQ(got.size(), 12u);
     for (int k = 0; k < 12; ++k) EXPECT_EQ(got[k], all[k].second);
@@ -49,16 +65,11 @@ TEST(Knn, NeighboursExcludeSelf) {
 // cloud's narrower table, taken from the columns of a wider one, is the same as a fresh query.
 TEST(Knn, TableRowsAreBruteForceAndNarrowerTablesAreColumnsOfWider) {
   std::mt19937 g(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Points pts(3000);
-  for (auto& p : pts) p = Vec3(u(g), u(g), u(g));
+  const Points pts = random_cube(3000, g);
   KdTree tree(pts);
   const Neighbours wide = compute_neighbours(tree, pts, 20);
   for (std::size_t i = 0; i < pts.size(); i += 37) {
-    std::vector<std::pair<double, int>> all;
-    for (int j = 0; j < int(pts.size()); ++j)
-      if (j != int(i)) all.emplace_back((pts[std::size_t(j)] - pts[i]).squaredNorm(), j);
-    std::sort(all.begin(), all.end());
+    const std::vector<std::pair<double, int>> all = brute_force(pts, pts[i], int(i));
     for (int a = 0; a < 20; ++a) {
       EXPECT_EQ(wide.of(i)[a], all[std::size_t(a)].second) << "point " << i << " column " << a;
       EXPECT_NEAR(wide.dist_of(i)[a], std::sqrt(all[std::size_t(a)].first), 1e-12);
