@@ -28,13 +28,8 @@ if what == "ladder" or what == "all" then
       local p = ps.parameterize(c, {laplacian = lap, k = lap == "robust" and 30 or 12})
       local s, cpu = ps.clock() - t0, os.clock() - c0
       local i = p:info()
-      local lo, hi = math.huge, 0
-      for k = 1, c:count() do
-        local l = p:conformal_factor(k)
-        lo, hi = math.min(lo, l), math.max(hi, l)
-      end
       print(string.format("%-9s %8d %10.6f %+9.3f %8.4f %8.4f %8.2f %8.2f", lap, n, i.modulus[2], 100 * (i.modulus[2] / exact - 1),
-                          p:distortion().mean, hi / lo, s, cpu))
+                          p:distortion().mean, i.lambda[2] / i.lambda[1], s, cpu))
     end
   end
 end

@@ -1,5 +1,6 @@
 // Lua glue for the parameterization (lua-api.md "Parameterization"): ps.parameterize, ps.load_param and
 // the Param methods. Indices are 1-based here and 0-based in the core.
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -96,6 +97,11 @@ int p_info(lua_State* L) {
       lua_pushnumber(L, t[1]);
       lua_rawseti(L, -2, 2);
       lua_setfield(L, -2, "modulus");
+    }
+    if (!p.lambda.empty()) {
+      const auto [lo, hi] = std::minmax_element(p.lambda.begin(), p.lambda.end());
+      push_vec2(L, Vec2(*lo, *hi));
+      lua_setfield(L, -2, "lambda");
     }
     lua_newtable(L);
     for (const auto& [name, t] : p.stage_seconds) set_field(L, name.c_str(), t);

@@ -16,20 +16,20 @@ local info = p:info()
 local tau = info.modulus
 local err = tau[2] / exact - 1
 local d = p:distortion()
-local lo, hi = math.huge, 0
-for i = 1, c:count() do
-  local l = p:conformal_factor(i)
-  lo, hi = math.min(lo, l), math.max(hi, l)
-end
+local lo, hi = info.lambda[1], info.lambda[2]
+local mean_lambda = 0
+for i = 1, c:count() do mean_lambda = mean_lambda + p:conformal_factor(i) / c:count() end
 print(string.format("torus R = %g, r = %g, %d points, %s Laplacian", R, r, n, laplacian))
 print(string.format("genus %d, %d forms, %d zeros, %d patch, %d seams", info.genus, info.forms, info.zeros,
                     info.patches, info.seams))
 print(string.format("tau = %.6f + %.6f i   exact %.6f i   error %+.3f %%", tau[1], tau[2], exact, 100 * err))
 print(string.format("distortion sigma1/sigma2: mean %.4f  p95 %.4f  max %.4f", d.mean, d.p95, d.max))
 print(string.format("conformal factor max/min %.4f (exact %.4f)", hi / lo, (R + r) / (R - r)))
+print(string.format("conformal factor mean %.6f (theta is scaled to make it 1)", mean_lambda))
 print(string.format("time %.2f s (1 core)", seconds))
 
 assert(info.genus == 1 and info.forms == 2 and info.zeros == 0, "wrong topology")
+assert(math.abs(mean_lambda - 1) < 1e-9, "the mean conformal factor is not 1")
 -- Tolerances from the ladder in docs/param.md (robust: -0.16 % at 5000 points, -0.04 % at 20,000).
 if laplacian == "robust" then
   assert(math.abs(err) < 0.005, "tau off by more than 0.5 %")
