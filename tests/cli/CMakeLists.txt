@@ -55,6 +55,20 @@ if(TARGET ps_render)
   pointshell_cli_test(bad_render_range EXIT 1 STDERR "option range must have 2 numbers \\{min, max\\}" ARGS ${S}/bad_input.lua render_range)
 endif()
 
+# Bad input to the parameterization: what was found and what to try (issue 3 "Failure is explicit").
+if(TARGET ps_param)
+  set(P ${S}/bad_param.lua)
+  pointshell_cli_test(param_too_sparse EXIT 1 STDERR "the cloud has 200 points, too sparse for k = 30 neighbours \\(need at least 300\\); use a denser cloud or a smaller k" ARGS ${P} too_sparse)
+  pointshell_cli_test(param_closed_sphere EXIT 1 STDERR "closed genus-0 surface \\(a sphere\\): it has no holomorphic 1-form. Open it with c:cut_hole" ARGS ${P} closed_sphere)
+  pointshell_cli_test(param_noisy EXIT 1 STDERR "has 3 descending sectors instead of 2; the Morse function is too noisy there \\(try more neighbours\\)" ARGS ${P} noisy)
+  pointshell_cli_test(param_non_manifold EXIT 1 STDERR "Morse function is not fair: found [0-9]+ extrema .*try more neighbours, or resample the cloud" ARGS ${P} non_manifold)
+  pointshell_cli_test(param_collinear EXIT 1 STDERR "robust laplacian: point 0 gets no triangle from its 30 neighbours" ARGS ${P} collinear)
+  pointshell_cli_test(param_bad_k EXIT 1 STDERR "k must be in \\[6, 100\\] \\(got -3\\)" ARGS ${P} bad_k)
+  pointshell_cli_test(param_bad_laplacian EXIT 1 STDERR "invalid laplacian 'cotan', expected one of: robust, umbrella" ARGS ${P} bad_laplacian)
+  pointshell_cli_test(param_combine_on_a_disk EXIT 1 STDERR "combine does not apply to a disk" ARGS ${P} combine_on_a_disk)
+  pointshell_cli_test(param_other_cloud EXIT 1 STDERR "plate.param was computed for another cloud \\(2000 points, fingerprint [0-9]+; this cloud has 2000 points" ARGS ${P} other_cloud)
+endif()
+
 # A 100-frame run writes a .pvd series that loads back (needs the shell stage).
 if(TARGET ps_shell)
   pointshell_cli_test(run_series EXIT 0 STDOUT "series: 101 frames" ARGS ${S}/run_series.lua)
