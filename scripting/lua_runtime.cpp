@@ -1,6 +1,7 @@
 #include "scripting/lua_runtime.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace ps::lua {
@@ -228,10 +229,16 @@ double Options::number(const char* name, double fallback) const {
   return check_number(L_, -1, (std::string("option ") + name).c_str());
 }
 
-long long Options::integer(const char* name, long long fallback) const {
+int Options::integer(const char* name, int fallback) const {
   if (push(name) == LUA_TNIL) return lua_pop(L_, 1), fallback;
   Popper p{L_};
-  return check_integer(L_, -1, (std::string("option ") + name).c_str());
+  const std::string what = std::string("option ") + name;
+  const long long v = check_integer(L_, -1, what.c_str());
+  // Every integer option is an int in the core (counts, sizes, steps, seeds): a larger value would wrap.
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw ArgError(what + " is out of range (got " + std::to_string(v) + ", at most " +
+                   std::to_string(std::numeric_limits<int>::max()) + ")");
+  return int(v);
 }
 
 bool Options::boolean(const char* name, bool fallback) const {

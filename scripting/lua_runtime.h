@@ -60,7 +60,7 @@ class Options {
   Options(lua_State* L, int idx, std::initializer_list<const char*> allowed);
   bool has(const char* name) const;
   double number(const char* name, double fallback) const;
-  long long integer(const char* name, long long fallback) const;
+  int integer(const char* name, int fallback) const;  // refuses values outside int's range
   bool boolean(const char* name, bool fallback) const;
   std::string string(const char* name, const std::string& fallback) const;
   // One of the choices, else an error "invalid <name> 'x', expected one of: a, b".

@@ -38,6 +38,7 @@ function cases.cloud_nan() ps.cloud({{0, 0, 0}, {1, 0 / 0, 0}, {0, 1, 0}}) end
 function cases.cloud_bad_entry() ps.cloud({{0, 0, 0}, {1, 0}}) end
 function cases.cloud_empty() ps.cloud({}) end
 function cases.unknown_option() ps.shapes.torus{radius = 2} end
+function cases.integer_out_of_range() ps.shapes.torus{n = 2^40} end
 function cases.bad_choice() ps.shapes.sphere{n = 100}:estimate_normals{method = "svd"} end
 function cases.index_out_of_range() ps.shapes.sphere{n = 100}:position(0) end
 function cases.too_few_points()
