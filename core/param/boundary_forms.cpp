@@ -149,20 +149,107 @@ FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& l
   const Eigen::MatrixXd f = dirichlet.solve_many(values, Eigen::MatrixXd());
   FormsChart out;
   for (std::size_t k = 0; k + 1 < b; ++k) out.basis.push_back(grad.gradient(f.col(Eigen::Index(k))));
-  out.combination = combine.empty() ? most_uniform_combination(out.basis, lap.kind == "robust" ? lap.mass : Eigen::VectorXd::Ones(Eigen::Index(n)))
-                                    : combine;
-  double norm = 0;
-  for (double c : out.combination) norm += std::abs(c);
-  require(norm > 0, "parameterize: combine coefficients are all zero");
-  // === ω1, θ1 (exact), ω2 = *ω1 and its periods around the loops.
+  const Eigen::VectorXd weights = lap.kind == "robust" ? lap.mass : Eigen::VectorXd::Ones(Eigen::Index(n));
+  // Candidate combinations. Given: that one. Else the most uniform conformal factor first, then every split
+  // of the loops into two groups at values 0 and 1 (loop 0 at 0; most uniform first). Kept: the first whose
+  // combined function has its b − 2 saddles found by index (a zero closer to a rim than its ring escapes
+  // the count) at levels that cut no thin cylinder: each zero's level at least min_gap of the range from
+  // every rim's value and from every other zero's level (or at the same level). Measured: the most uniform
+  // combination on a unit sphere with 3 holes at 120° puts the zero within 5 spacings of a rim ("0 zeros
+  // found by index"); a split (one rim alone at 1) puts it between the two others, far from all three.
+  std::vector<std::vector<double>> candidates;
+  if (!combine.empty()) {
+    candidates.push_back(combine);
+  } else {
+    candidates.push_back(most_uniform_combination(out.basis, weights));
+    std::vector<std::size_t> sample;
+    for (std::size_t i = 0; i < n; i += std::max<std::size_t>(1, n / 4000)) sample.push_back(i);
+    std::vector<std::pair<double, std::vector<double>>> splits;
+    for (unsigned mask = 1; mask < (1u << (b - 1)) && b <= 8; ++mask) {
+      std::vector<double> c(b - 1);
+      for (std::size_t k = 0; k + 1 < b; ++k) c[k] = (mask >> k) & 1u ? 1.0 : 0.0;
+      splits.push_back({uniformity(out.basis, weights, c, sample), c});
+    }
+    std::sort(splits.begin(), splits.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& sp : splits) candidates.push_back(std::move(sp.second));
+  }
+  // Zeros: saddles of the combined function by index, away from the boundaries (whose rings are cut).
+  std::vector<char> excluded(n, 0), singular(n, 0);
+  IndexOptions io;
+  const double exclusion = (io.ring_inner + io.ring_width + 1) * cloud.spacing();
+  for (int i : fixed) {
+    singular[std::size_t(i)] = 1;
+    for (int q : cloud.tree().radius(cloud.position(std::size_t(i)), exclusion)) excluded[std::size_t(q)] = 1;
+  }
+  struct Tried {
+    Eigen::VectorXd F;
+    Points w;
+    std::vector<int> zeros;
+    double thinnest = 0;  // fraction of the range
+  };
+  auto evaluate = [&](const std::vector<double>& c) {
+    double norm = 0;
+    for (double v : c) norm += std::abs(v);
+    require(norm > 0, "parameterize: combine coefficients are all zero");
+    Tried r;
+    r.F = Eigen::VectorXd::Zero(Eigen::Index(n));
+    r.w.assign(n, Vec3::Zero());
+    for (std::size_t k = 0; k + 1 < b; ++k) {
+      r.F += c[k] * f.col(Eigen::Index(k));
+      for (std::size_t i = 0; i < n; ++i) r.w[i] += c[k] * out.basis[k][i];
+    }
+    const auto changes = sign_changes(cloud, io.k, [&](int p, int q) { return r.F[q] - r.F[p]; });
+    for (const auto& z : find_indexed_points(cloud, r.w, changes, excluded, singular, io))
+      if (z.index < 0 && !z.touches_singular)
+        for (int m = 0; m < -z.index; ++m) r.zeros.push_back(z.point);
+    // Thin cylinders: a zero's level next to a rim's value or to another zero's level.
+    std::vector<double> rims{0.0};
+    for (double v : c) rims.push_back(v);
+    const double range = *std::max_element(rims.begin(), rims.end()) - *std::min_element(rims.begin(), rims.end());
+    r.thinnest = 1;
+    for (std::size_t a = 0; a < r.zeros.size(); ++a) {
+      const double la = r.F[r.zeros[a]];
+      for (double v : rims) r.thinnest = std::min(r.thinnest, std::abs(la - v) / range);
+      for (std::size_t q = 0; q < a; ++q) {
+        const double dl = std::abs(la - r.F[r.zeros[q]]) / range;
+        if (dl > 0.01) r.thinnest = std::min(r.thinnest, dl);
+      }
+    }
+    return r;
+  };
+  std::size_t chosen = 0;
+  Tried kept = evaluate(candidates[0]);
+  std::string tried;
+  for (std::size_t t = 0;; ++t) {
+    if (t > 0) {
+      Tried r = evaluate(candidates[t]);
+      if (r.zeros.size() == b - 2 && r.thinnest >= 0.05) {
+        chosen = t;
+        kept = std::move(r);
+        break;
+      }
+      tried += " " + std::to_string(r.zeros.size()) + " zeros, thinnest level gap " + std::to_string(r.thinnest) + ";";
+    } else if (kept.zeros.size() == b - 2 && kept.thinnest >= 0.05) {
+      break;
+    } else {
+      tried += " " + std::to_string(kept.zeros.size()) + " zeros, thinnest level gap " + std::to_string(kept.thinnest) + ";";
+    }
+    if (t + 1 == candidates.size()) {
+      kept = evaluate(candidates[0]);  // none better: the first, whose zeros the decomposition reports
+      break;
+    }
+  }
+  if (chosen > 0) log::detail("boundary forms: combination " + std::to_string(chosen) + " kept (before it:" + tried + ")");
+  if (kept.zeros.size() != b - 2)
+    log::warn("boundary forms: found " + std::to_string(kept.zeros.size()) + " zeros of the combined form, expected " +
+              std::to_string(b - 2) + " (2g - 2 + b); a zero next to a boundary is not detected (tried:" + tried + ")");
+  out.combination = candidates[chosen];
   Chart& ch = out.chart;
   ch.kind = "disk";
-  ch.omega1.assign(n, Vec3::Zero());
-  Eigen::VectorXd theta1 = Eigen::VectorXd::Zero(Eigen::Index(n));
-  for (std::size_t k = 0; k + 1 < b; ++k) {
-    theta1 += out.combination[k] * f.col(Eigen::Index(k));
-    for (std::size_t i = 0; i < n; ++i) ch.omega1[i] += out.combination[k] * out.basis[k][i];
-  }
+  const Eigen::VectorXd theta1 = std::move(kept.F);
+  ch.omega1 = std::move(kept.w);
+  ch.zeros = std::move(kept.zeros);
+  // === ω2 = *ω1 and its periods around the loops.
   ch.omega2 = hodge_star(cloud.normals(), ch.omega1);
   const Points& x = cloud.positions();
   // θ2: cut from every loop l ≥ 1 to loop 0; one unknown period per cut.
@@ -194,21 +281,6 @@ FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& l
     ch.periods.push_back({0.0, P[l]});
     out.slits.push_back(Vec2(0, P[l]));
   }
-  // === Zeros: saddles of θ1 by index, away from the boundaries (whose rings are cut).
-  std::vector<char> excluded(n, 0), singular(n, 0);
-  IndexOptions io;
-  const double exclusion = (io.ring_inner + io.ring_width + 1) * cloud.spacing();
-  for (int i : fixed) {
-    singular[std::size_t(i)] = 1;
-    for (int q : cloud.tree().radius(cloud.position(std::size_t(i)), exclusion)) excluded[std::size_t(q)] = 1;
-  }
-  const auto changes = sign_changes(cloud, io.k, [&](int p, int q) { return theta1[q] - theta1[p]; });
-  for (const auto& c : find_indexed_points(cloud, ch.omega1, changes, excluded, singular, io))
-    if (c.index < 0 && !c.touches_singular)
-      for (int m = 0; m < -c.index; ++m) ch.zeros.push_back(c.point);
-  if (ch.zeros.size() != b - 2)
-    log::warn("boundary forms: found " + std::to_string(ch.zeros.size()) + " zeros of the combined form, expected " +
-              std::to_string(b - 2) + " (2g - 2 + b); a zero next to a boundary is not detected");
   return out;
 }
 

@@ -98,7 +98,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
 
   // === 3-4. Forms, combination, integration, domain
   Chart chart;
-  bool patched = false;  // genus >= 2, or genus 0 with b >= 3: the patch decomposition writes p itself
+  bool patched = false;  // genus >= 2, genus 0 with b >= 3, genus >= 1 with boundaries: the patches write p
   if (p.genus >= 2 && p.boundaries == 0 && !hb.functions.empty()) {
     require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
     PatchOptions po;
@@ -146,14 +146,41 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     throw Error("parameterize: the cloud is a closed genus-0 surface (a sphere): it has no holomorphic 1-form. "
                 "Open it with c:cut_hole (one hole maps to a rectangle, two to a periodic rectangle)");
   } else {
-    // Genus >= 1 with boundaries: homology_basis() finds the 2g + b - 1 loops and forms (param-topology,
-    // tested on tori with holes); the patch decomposition of that case is not built yet.
-    throw Error("parameterize: found genus " + std::to_string(p.genus) + " with " + std::to_string(p.boundaries) +
-                " boundaries (2g + b - 1 = " + std::to_string(2 * p.genus + p.boundaries - 1) +
-                " holomorphic forms); their homology basis is computed (ps::param::homology_basis) but the "
-                "decomposition into rectangles is not built yet for genus >= 1 with boundaries. This build maps "
-                "disks (1 boundary), annuli/cylinders (2), genus 0 with more boundaries and closed surfaces of "
-                "genus >= 1: close the holes (parameterize the closed cloud) or cut it to one of those");
+    // Genus >= 1 with boundaries: the 2g + b - 1 loops and forms from homology_basis() (param-topology), the
+    // level form's cylinders cut along its critical levels, the rims free parts of their sides (patches.h).
+    require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
+    require(o.integration == "least_squares",
+            "parameterize: integration = \"" + o.integration + "\" does not apply to genus >= 1 with boundaries: "
+            "the patch decomposition unwraps θ across the homology cuts, which only the least-squares integration "
+            "jumps across; leave integration out");
+    HomologyOptions h;
+    h.operator_k = std::max(o.k, o.gradient_k);
+    hb = homology_basis(cloud, lap, grad, h);
+    require(hb.genus == p.genus && hb.boundaries == p.boundaries,
+            "parameterize: the homology basis found genus " + std::to_string(hb.genus) + " with " +
+                std::to_string(hb.boundaries) + " boundaries, the Morse function genus " + std::to_string(p.genus) +
+                " with " + std::to_string(p.boundaries) + "; resample more densely or use more neighbours");
+    const int g2 = 2 * p.genus;
+    require(o.combine.empty() || int(o.combine.size()) == g2 || int(o.combine.size()) == p.forms,
+            "parameterize: combine on a genus-" + std::to_string(p.genus) + " surface with " +
+                std::to_string(p.boundaries) + " boundaries takes " + std::to_string(g2) +
+                " integer coefficients of the handle forms, optionally followed by " +
+                std::to_string(p.boundaries - 1) + " real ones of the boundary forms (got " +
+                std::to_string(o.combine.size()) + ")");
+    PatchOptions po;
+    for (std::size_t k = 0; k < o.combine.size(); ++k) {
+      const double c = o.combine[k];
+      if (int(k) < g2) {
+        require(c == std::round(c), "parameterize: the first " + std::to_string(g2) + " combine coefficients (the "
+                                    "handle forms) must be integers: integer periods close the level curves; got " +
+                                        std::to_string(c));
+        po.form.push_back(int(c));
+      } else {
+        po.boundary.push_back(c);
+      }
+    }
+    decompose_with_boundaries(cloud, lap, grad, hb, po, o.solver, p);
+    patched = true;
   }
   stages.mark("forms and integration");
 

@@ -13,6 +13,7 @@
 #include "core/param/boundary_forms.h"
 #include "core/param/chart.h"
 #include "core/param/integrate.h"
+#include "core/param/path_cut.h"
 #include "core/param/zeros.h"
 #include "core/pointcloud/cloud.h"
 
@@ -59,6 +60,44 @@ struct Form {
   double gap = 0;
 };
 
+// Every combination of the forms with coefficients in {-1, 0, 1} (up to sign), ranked by the variance of
+// log |ω| with the weakest 2 % (the zeros' neighbourhoods) left out, most uniform first; the first `keep`.
+std::vector<std::vector<int>> uniform_integer_combinations(const std::vector<Points>& forms, std::size_t keep) {
+  const int g2 = int(forms.size());
+  const std::size_t n = forms.empty() ? 0 : forms[0].size();
+  std::vector<std::pair<double, std::vector<int>>> scored;
+  std::vector<int> c(std::size_t(g2), -1);
+  std::vector<double> logs(n);
+  for (;;) {
+    int first = 0;
+    while (first < g2 && c[std::size_t(first)] == 0) ++first;
+    if (first < g2 && c[std::size_t(first)] > 0) {
+      for (std::size_t i = 0; i < n; ++i) {
+        Vec3 w = Vec3::Zero();
+        for (int j = 0; j < g2; ++j)
+          if (c[std::size_t(j)]) w += double(c[std::size_t(j)]) * forms[std::size_t(j)][i];
+        logs[i] = std::log(w.norm() + 1e-300);
+      }
+      std::vector<double> sorted = logs;
+      std::sort(sorted.begin(), sorted.end());
+      const std::size_t from = n / 50;
+      double mean = 0, var = 0;
+      for (std::size_t i = from; i < n; ++i) mean += sorted[i];
+      mean /= double(n - from);
+      for (std::size_t i = from; i < n; ++i) var += (sorted[i] - mean) * (sorted[i] - mean);
+      scored.push_back({var / double(n - from), c});
+    }
+    int j = 0;
+    while (j < g2 && c[std::size_t(j)] == 1) c[std::size_t(j++)] = -1;
+    if (j == g2) break;
+    ++c[std::size_t(j)];
+  }
+  std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<int>> out;
+  for (std::size_t k = 0; k < scored.size() && k < keep; ++k) out.push_back(scored[k].second);
+  return out;
+}
+
 // A crossing of a critical level between two neighbours: from patch A's top side to patch B's bottom side.
 struct Crossing {
   double along = 0;   // θ1 of the lower point in A's coordinates
@@ -78,7 +117,15 @@ struct LevelForm {
   std::vector<double> p1, c2;   // jumps of θ1 and θ2 across each cut
   std::vector<int> zeros;       // one cloud point per zero
   std::vector<double> levels;   // distinct critical levels (θ2 at the zeros; mod 1 when circular), sorted
-  std::vector<char> rim;        // per point: on a boundary loop (empty: closed surface)
+  std::vector<int> rim;         // per point: 1 + index of its boundary loop, 0 off the rims (empty: closed)
+  std::vector<std::vector<int>> loops;  // the boundary loops, points in loop order
+  // Per loop: ∂θ2/∂ν changes sign along it (zeros of ω on the rim, ZeroPoints::on_boundary). Such a rim is
+  // not a whole side: its level is a critical level (in `levels`), the pieces meet it from both sides, and
+  // each side there is partly the rim (free) and partly glued across the level curves that leave the rim at
+  // its zeros. The torus with one hole: every closed form has flux 0 through the one rim, so every rim of
+  // a handle form is such a rim.
+  std::vector<char> partial;
+  std::vector<int> rim_zeros;   // one cloud point per zero on a rim
 };
 
 // Steps 2-4 of §3.2 for a level form: intervals between the critical levels, cylinders = connected
@@ -92,10 +139,15 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
   const Points& x = cloud.positions();
   const double h = cloud.spacing();
   const Points& w1 = form.w1;
-  const std::vector<int>& zero_points = form.zeros;
-  const std::vector<char> no_rim;
-  const std::vector<char>& rim = form.rim.empty() ? no_rim : form.rim;
-  auto on_rim = [&](std::size_t i) { return !rim.empty() && rim[i]; };
+  // Zeros inside and on the rims: both are left out of the connectivity, the distortion and λ's estimate.
+  std::vector<int> zero_points = form.zeros;
+  zero_points.insert(zero_points.end(), form.rim_zeros.begin(), form.rim_zeros.end());
+  const std::vector<int>& rim = form.rim;
+  auto is_partial = [&](std::size_t i) {
+    return !rim.empty() && rim[i] && !form.partial.empty() && form.partial[std::size_t(rim[i] - 1)];
+  };
+  // A rim that is a whole side (a level curve of θ2 with ∂θ2/∂ν of one sign).
+  auto on_rim = [&](std::size_t i) { return !rim.empty() && rim[i] && !is_partial(i); };
 
   // Conformal factor and distortion of the multivalued map (θ1, θ2) with the cuts' jumps as slits:
   // the same Jacobians as the patches' (they differ from it by translations only).
@@ -128,12 +180,6 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
   auto interval_lo = [&](int k) { return k == 0 ? (form.circular ? 0.0 : -inf) : edges[std::size_t(k - 1)]; };
   auto interval_hi = [&](int k) { return k == intervals - 1 ? (form.circular ? 1.0 : inf) : edges[std::size_t(k)]; };
   auto above = [&](int k) { return form.circular ? (k + 1) % m : k + 1; };
-  std::vector<double> u(n);
-  std::vector<int> interval(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    u[i] = form.circular ? frac(form.F[Eigen::Index(i)] - base) : form.F[Eigen::Index(i)];
-    interval[i] = int(std::upper_bound(edges.begin(), edges.end(), u[i]) - edges.begin());
-  }
   const int kg = std::min(options.graph_k, grad.k());
   std::vector<std::vector<int>> adj(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -146,6 +192,52 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
   for (auto& a : adj) {
     std::sort(a.begin(), a.end());
     a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  std::vector<double> u(n);
+  std::vector<int> interval(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = form.circular ? frac(form.F[Eigen::Index(i)] - base) : form.F[Eigen::Index(i)];
+    interval[i] = int(std::upper_bound(edges.begin(), edges.end(), u[i]) - edges.begin());
+  }
+  // Critical level k in u, and the intervals just above and below it.
+  auto level_u = [&](int k) { return form.circular ? (k == 0 ? 0.0 : edges[std::size_t(k - 1)]) : edges[std::size_t(k)]; };
+  auto interval_above = [&](int k) { return form.circular ? k : k + 1; };
+  auto interval_below = [&](int k) { return form.circular ? (k + m - 1) % m : k; };
+  // A rim at a critical level (partial): each of its points lies exactly on the level (Dirichlet value) and
+  // belongs to the side of the level its interior neighbours are on (where ∂θ2/∂ν > 0, the interval above;
+  // the point is on that piece's bottom side), so the rim splits into free intervals of the pieces on both
+  // sides of the level. Which level: the nearest to the rim's value.
+  std::vector<int> rim_level(form.loops.size(), -1);
+  std::vector<signed char> rim_side(n, 0);  // 2: on the bottom side of its piece, 3: on the top side
+  for (std::size_t l = 0; l < form.loops.size(); ++l) {
+    if (form.partial.empty() || !form.partial[l] || form.loops[l].empty()) continue;
+    const double v = u[std::size_t(form.loops[l].front())];
+    double best = inf;
+    for (int k = 0; k < m; ++k) {
+      double d = std::abs(v - level_u(k));
+      if (form.circular) d = std::min(d, 1 - d);
+      if (d < best) best = d, rim_level[l] = k;
+    }
+    const int k = rim_level[l];
+    const double lu = level_u(k);
+    for (int i : form.loops[l]) {
+      double s = 0;
+      for (int j : adj[std::size_t(i)]) {
+        if (rim[std::size_t(j)]) continue;
+        double d = u[std::size_t(j)] - lu;
+        if (form.circular) d -= std::round(d);
+        s += d;
+      }
+      if (s >= 0) {
+        interval[std::size_t(i)] = interval_above(k);
+        u[std::size_t(i)] = lu;
+        rim_side[std::size_t(i)] = 2;
+      } else {
+        rim_side[std::size_t(i)] = 3;
+        interval[std::size_t(i)] = interval_below(k);
+        u[std::size_t(i)] = form.circular && k == 0 ? 1.0 : lu;
+      }
+    }
   }
   auto same_piece = [&](int i, int j) {
     return interval[std::size_t(i)] == interval[std::size_t(j)] &&
@@ -376,6 +468,34 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
     }
   // In θ1 units (before scaling) a translation error of about one spacing: tolerance 3 spacings.
   const double tol = 3 * h / sigma;
+  // Free intervals of the sides at partial rims: consecutive loop points on the same side of the same piece,
+  // their θ1 range (split where θ1 jumps by more than half the period: the piece's slice passes there).
+  struct Free {
+    int piece, side;  // side 2 (bottom) or 3 (top)
+    double first, last;
+  };
+  std::vector<Free> frees;
+  for (std::size_t l = 0; l < form.loops.size(); ++l) {
+    if (rim_level[l] < 0) continue;
+    const std::vector<int>& loop = form.loops[l];
+    for (std::size_t a = 0; a < loop.size(); ++a) {
+      const std::size_t i = std::size_t(loop[a]);
+      const int piece = label[i], side = rim_side[i];
+      const double t = theta[i].x();
+      if (!frees.empty()) {
+        Free& f = frees.back();
+        const double P = period[std::size_t(piece)];
+        if (a > 0 && f.piece == piece && f.side == side && std::min(std::abs(t - f.first), std::abs(t - f.last)) < 0.5 * P) {
+          f.first = std::min(f.first, t), f.last = std::max(f.last, t);
+          continue;
+        }
+      }
+      frees.push_back({piece, side, t, t});
+    }
+  }
+  for (const Free& f : frees)
+    log::detail("patches: free interval of piece " + std::to_string(f.piece) + " side " + std::to_string(f.side) +
+                ": θ1 " + std::to_string(f.first) + " .. " + std::to_string(f.last));
   std::vector<Seam> seams;
   for (int A = 0; A < pieces; ++A) {
     const double lo = start[std::size_t(A)], hi = lo + period[std::size_t(A)];
@@ -390,6 +510,9 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       seams.push_back(s);
     }
     if (rim_top[std::size_t(A)]) continue;  // a free side
+    std::vector<std::pair<double, double>> free_top;  // free intervals of this top side (a partial rim)
+    for (const Free& f : frees)
+      if (f.piece == A && f.side == 3) free_top.push_back({f.first, f.last});
     auto& cr = crossings[std::size_t(A)];
     std::sort(cr.begin(), cr.end(), [](const Crossing& p, const Crossing& q) { return p.along < q.along; });
     struct Run {
@@ -405,15 +528,30 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       runs.back().last = c.along;
     }
     // Runs of fewer than 3 pairs are contacts at a zero's image (a corner) or noise; then equal
-    // neighbours rejoin.
-    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const Run& r) { return r.t1.size() < 3; }), runs.end());
+    // neighbours rejoin. So are runs inside a free interval (pairs next to the rim, on both sides of the
+    // level near a rim zero).
+    auto inside_free = [&](const Run& r) {
+      for (const auto& f : free_top)
+        if (r.first >= f.first - tol && r.last <= f.second + tol) return true;
+      return false;
+    };
+    runs.erase(std::remove_if(runs.begin(), runs.end(), [&](const Run& r) { return r.t1.size() < 3 || inside_free(r); }),
+               runs.end());
+    // A free interval between two runs keeps them apart (they are not folded or merged across it).
+    auto free_between = [&](double a, double b) {
+      for (const auto& f : free_top)
+        if (f.first >= a - tol && f.second <= b + tol && f.second - f.first > 0) return true;
+      return false;
+    };
     // A short run between two runs of the same neighbour and translation is the two alternating where
     // the pairs straddle a zero's image (measured: 0.2 spacing long): fold it into them.
     for (bool changed = true; changed;) {
       changed = false;
       for (std::size_t r = 1; r + 1 < runs.size(); ++r) {
         const Run &a = runs[r - 1], &b = runs[r + 1];
-        if (a.to != b.to || std::abs(a.t1.back() - b.t1.front()) > tol || runs[r].last - runs[r].first > tol) continue;
+        if (a.to != b.to || std::abs(a.t1.back() - b.t1.front()) > tol || runs[r].last - runs[r].first > tol ||
+            free_between(a.last, b.first))
+          continue;
         runs.erase(runs.begin() + std::ptrdiff_t(r));
         changed = true;
         break;
@@ -421,16 +559,33 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
     }
     std::vector<Run> merged;
     for (Run& r : runs) {
-      if (!merged.empty() && merged.back().to == r.to && std::abs(merged.back().t1.back() - r.t1.front()) <= tol) {
+      if (!merged.empty() && merged.back().to == r.to && std::abs(merged.back().t1.back() - r.t1.front()) <= tol &&
+          !free_between(merged.back().last, r.first)) {
         merged.back().t1.insert(merged.back().t1.end(), r.t1.begin(), r.t1.end());
         merged.back().last = r.last;
       } else {
         merged.push_back(std::move(r));
       }
     }
-    if (merged.empty())
+    if (merged.empty() && free_top.empty())
       throw Error("patches: no neighbour pair crosses the top side of the cylinder at " +
                   where(x[std::size_t(root[std::size_t(A)])]) + "; its seams cannot be measured");
+    // Where a glued interval ends: half way to the next run, or at the rim where a free interval lies
+    // between (the two meet at a rim zero's image).
+    auto end_after = [&](std::size_t r) {
+      const double a = merged[r].last, b = r + 1 == merged.size() ? hi : merged[r + 1].first;
+      double e = r + 1 == merged.size() ? hi : 0.5 * (a + b);
+      for (const auto& f : free_top)
+        if (f.second >= a - tol && f.first <= b + tol && f.second > f.first) e = std::min(e, std::max(a, f.first));
+      return e;
+    };
+    auto start_before = [&](std::size_t r) {
+      const double b = merged[r].first, a = r == 0 ? lo : merged[r - 1].last;
+      double e = r == 0 ? lo : 0.5 * (a + b);
+      for (const auto& f : free_top)
+        if (f.first <= b + tol && f.second >= a - tol && f.second > f.first) e = std::max(e, std::min(b, f.second));
+      return e;
+    };
     for (std::size_t r = 0; r < merged.size(); ++r) {
       std::vector<double>& t = merged[r].t1;
       std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(t.size() / 2), t.end());
@@ -440,8 +595,12 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       s.patch_b = merged[r].to;
       s.side_b = 2;
       s.translation = Vec2(t[t.size() / 2], bottom[std::size_t(s.patch_b)] - top[std::size_t(A)]);
-      s.from = r == 0 ? lo : 0.5 * (merged[r - 1].last + merged[r].first);
-      s.to = r + 1 == merged.size() ? hi : 0.5 * (merged[r].last + merged[r + 1].first);
+      s.from = start_before(r);
+      s.to = end_after(r);
+      log::detail("patches: seam " + std::to_string(A) + " top → " + std::to_string(s.patch_b) + " bottom, θ1 " +
+                  std::to_string(s.from) + " .. " + std::to_string(s.to) + " (crossings " +
+                  std::to_string(merged[r].first) + " .. " + std::to_string(merged[r].last) + "), translation " +
+                  std::to_string(s.translation.x()) + " of period " + std::to_string(period[std::size_t(A)]));
       seams.push_back(s);
     }
   }
@@ -556,36 +715,7 @@ void decompose_into_patches(const pointcloud::Cloud& cloud, const Laplacian& lap
     // Every combination with coefficients in {-1, 0, 1} (up to sign), most uniform |ω| first: a single
     // basis form is dual to a loop on one handle and nearly vanishes on the others (measured on the double
     // torus: θ2 varies by 1e-4 of its period over the far handle, both zeros sit there, λ is huge there).
-    std::vector<std::pair<double, std::vector<int>>> scored;
-    std::vector<int> c(std::size_t(g2), -1);
-    std::vector<double> logs(n);
-    for (;;) {
-      int first = 0;
-      while (first < g2 && c[std::size_t(first)] == 0) ++first;
-      if (first < g2 && c[std::size_t(first)] > 0) {
-        for (std::size_t i = 0; i < n; ++i) {
-          Vec3 w = Vec3::Zero();
-          for (int j = 0; j < g2; ++j)
-            if (c[std::size_t(j)]) w += double(c[std::size_t(j)]) * hb.forms[std::size_t(j)][i];
-          logs[i] = std::log(w.norm() + 1e-300);
-        }
-        // Variance of log|ω| with the weakest 2 % (the zeros' neighbourhoods) left out.
-        std::vector<double> sorted = logs;
-        std::sort(sorted.begin(), sorted.end());
-        const std::size_t from = n / 50;
-        double mean = 0, var = 0;
-        for (std::size_t i = from; i < n; ++i) mean += sorted[i];
-        mean /= double(n - from);
-        for (std::size_t i = from; i < n; ++i) var += (sorted[i] - mean) * (sorted[i] - mean);
-        scored.push_back({var / double(n - from), c});
-      }
-      int j = 0;
-      while (j < g2 && c[std::size_t(j)] == 1) c[std::size_t(j++)] = -1;
-      if (j == g2) break;
-      ++c[std::size_t(j)];
-    }
-    std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t k = 0; k < scored.size() && k < 6; ++k) candidates.push_back(scored[k].second);
+    candidates = uniform_integer_combinations(hb.forms, 6);
   }
   // Each admissible candidate is integrated (θ1 = ∫ω1, ω1 = −*ω2, least squares on the surface cut along
   // every homology loop, periods unknown; one factorization for all). The rms residual of that fit says
@@ -719,8 +849,9 @@ void decompose_boundary_forms(const pointcloud::Cloud& cloud, const GradientOper
                   std::to_string(options.min_gap) + "): the cylinder between them would be too thin; give other "
                   "combine coefficients");
   level.rim.assign(n, 0);
-  for (const auto& loop : loops)
-    for (int i : loop) level.rim[std::size_t(i)] = 1;
+  for (std::size_t l = 0; l < b; ++l)
+    for (int i : loops[l]) level.rim[std::size_t(i)] = int(l) + 1;
+  level.loops = loops;
   const double sigma = cut_into_cylinders(cloud, grad, fc.slit_cuts, level, options, out);
   // ω = ω1 + iω2 around boundary loop l ≥ 1 (the loops the cuts start from): ∮ω1 = −P_l, ∮ω2 = 0 (exact).
   out.periods.clear();
@@ -730,6 +861,221 @@ void decompose_boundary_forms(const pointcloud::Cloud& cloud, const GradientOper
   for (double& c : out.combination) c *= sigma;
   timer.set_extra(std::to_string(out.patches.size()) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
                   std::to_string(level.levels.size()) + " critical levels");
+}
+
+}  // namespace ps::param
+
+namespace ps::param {
+
+void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
+                               const HomologyBasis& hb, const PatchOptions& options,
+                               const HarmonicOptions& solver_options, Parameterization& out) {
+  log::ScopedTimer timer("patch decomposition (genus >= 1 with boundaries)");
+  const int g = hb.genus, g2 = 2 * g, b = hb.boundaries, nl = int(hb.loops.size());
+  const std::size_t n = cloud.size();
+  const auto& loops = cloud.boundaries().loops;
+  require(g >= 1 && b >= 1, "patches: this decomposition is for genus >= 1 with boundaries");
+  require(int(loops.size()) == b && nl == g2 + b - 1 && int(hb.functions.size()) == nl && int(hb.cuts.size()) == nl &&
+              hb.symplectic.rows() == nl && int(hb.boundary_functions.size()) == b - 1,
+          "patches: the homology basis does not match the cloud's " + std::to_string(loops.size()) + " boundaries");
+  const Points& x = cloud.positions();
+  const Points& normals = cloud.normals();
+  const double h = cloud.spacing();
+
+  // === 1. The handle forms (canonical rows a_k, b_k of the symplectic basis) and their functions: each
+  // Σ_j S_kj f_j, jump S_kj across cut j, 0 on every rim.
+  std::vector<Points> handle(std::size_t(g2), Points(n, Vec3::Zero()));
+  std::vector<Eigen::VectorXd> handle_f(std::size_t(g2), Eigen::VectorXd::Zero(Eigen::Index(n)));
+  for (int k = 0; k < g2; ++k)
+    for (int j = 0; j < nl; ++j) {
+      const int c = hb.symplectic(k, j);
+      if (!c) continue;
+      handle_f[std::size_t(k)] += double(c) * hb.functions[std::size_t(j)];
+      for (std::size_t i = 0; i < n; ++i) handle[std::size_t(k)][i] += double(c) * hb.forms[std::size_t(j)][i];
+    }
+  std::vector<double> d = options.boundary;
+  require(d.empty() || int(d.size()) == b - 1, "parameterization: a surface with " + std::to_string(b) +
+                                                   " boundaries takes " + std::to_string(b - 1) +
+                                                   " boundary-form coefficients after the handle ones");
+  d.resize(std::size_t(b - 1), 0.0);
+  std::vector<std::vector<int>> candidates;
+  if (!options.form.empty()) {
+    require(int(options.form.size()) == g2, "parameterization: a genus-" + std::to_string(g) + " surface needs " +
+                                                std::to_string(g2) + " integer coefficients for the handle forms (got " +
+                                                std::to_string(options.form.size()) + ")");
+    require(std::any_of(options.form.begin(), options.form.end(), [](int v) { return v != 0; }),
+            "parameterization: the handle forms' coefficients are all zero");
+    candidates.push_back(options.form);
+  } else {
+    candidates = uniform_integer_combinations(handle, 6);
+  }
+
+  // θ1 = ∫ω1 needs the surface cut along every homology loop, and with b >= 2 also from each rim l >= 1 to
+  // rim 0: ω1 = −*∇θ2 has the flux of θ2 through rim l as its period around it, which no closed loop's cut
+  // is crossed by (the rims are in the radical of the intersection form).
+  std::vector<Cut> cuts = hb.cuts;
+  if (b >= 2) {
+    const double band = stencil_band(cloud, std::max(lap.k, grad.k()));
+    for (int l = 1; l < b; ++l)
+      cuts.push_back(cut_along_path(cloud, shortest_path(cloud, 8, loops[std::size_t(l)], loops[0]), band));
+  }
+  std::vector<EdgeJumps> J;
+  for (const Cut& cut : cuts) J.push_back(jumps_from_cut(lap, cut));
+  const HarmonicSolver solver(lap, {}, solver_options);
+  std::vector<int> rim_of(n, 0);
+  std::vector<char> near_rim(n, 0);
+  for (int l = 0; l < b; ++l)
+    for (int i : loops[std::size_t(l)]) {
+      rim_of[std::size_t(i)] = l + 1;
+      for (int q : cloud.tree().radius(x[std::size_t(i)], 3 * h)) near_rim[std::size_t(q)] = 1;
+    }
+  // The rms residual of the integration over the Laplacian's edges away from the rims: next to a rim the
+  // one-sided gradient stencils are off and the residual there grows with the form's flux through the rim
+  // (measured on the torus with two holes, 6,000 points: 0.002 for a loop form with flux 0.02, 0.012 for
+  // the boundary form with flux 0.86, in model units), which says nothing about whether ω1 is closed.
+  auto interior_residual = [&](const Integral& I, const Points& w) {
+    double sum = 0;
+    std::size_t cnt = 0;
+    for (int col = 0; col < lap.L.outerSize(); ++col)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(lap.L, col); it; ++it) {
+        const int i = int(it.row()), j = int(it.col());
+        if (i == j || near_rim[std::size_t(i)] || near_rim[std::size_t(j)]) continue;
+        double d = I.theta[j] - I.theta[i] - 0.5 * (w[std::size_t(i)] + w[std::size_t(j)]).dot(x[std::size_t(j)] - x[std::size_t(i)]);
+        for (std::size_t c = 0; c < cuts.size(); ++c) d -= cuts[c].jump(i, j) * I.periods[c];
+        sum += d * d;
+        ++cnt;
+      }
+    return cnt ? std::sqrt(sum / double(cnt)) : 0.0;
+  };
+
+  struct Candidate {
+    std::vector<int> c;
+    Eigen::VectorXd F;
+    Points w1, w2;
+    ZeroPoints zeros;
+    std::vector<char> partial;
+    std::vector<double> levels;
+    Integral I;
+    double residual = std::numeric_limits<double>::infinity();
+  };
+  Candidate best;
+  std::string failures;
+  for (const auto& c : candidates) {
+    Candidate f;
+    f.c = c;
+    f.F = Eigen::VectorXd::Zero(Eigen::Index(n));
+    f.w2.assign(n, Vec3::Zero());
+    for (int k = 0; k < g2; ++k) {
+      if (!c[std::size_t(k)]) continue;
+      f.F += double(c[std::size_t(k)]) * handle_f[std::size_t(k)];
+      for (std::size_t i = 0; i < n; ++i) f.w2[i] += double(c[std::size_t(k)]) * handle[std::size_t(k)][i];
+    }
+    for (int l = 0; l + 1 < b; ++l) {
+      if (d[std::size_t(l)] == 0) continue;
+      f.F += d[std::size_t(l)] * hb.boundary_functions[std::size_t(l)];
+      for (std::size_t i = 0; i < n; ++i) f.w2[i] += d[std::size_t(l)] * hb.boundary_forms[std::size_t(l)][i];
+    }
+    try {
+      f.zeros = find_zeros(cloud, f.w2, 2 * g - 2 + b);
+    } catch (const Error& e) {
+      failures += std::string("; ") + e.what();
+      continue;
+    }
+    // Critical levels: the interior zeros' and those of the rims that carry zeros (a rim's value exactly:
+    // its points are Dirichlet points, they must sit on the level they split).
+    f.partial.assign(std::size_t(b), 0);
+    for (int z : f.zeros.boundary_points) f.partial[std::size_t(rim_of[std::size_t(z)] - 1)] = 1;
+    std::vector<std::pair<double, int>> v;  // (level mod 1, 1 for a rim)
+    for (const ZeroPoint& z : f.zeros.zeros) v.push_back({frac(f.F[z.point]), 0});
+    for (int l = 0; l < b; ++l)
+      if (f.partial[std::size_t(l)]) v.push_back({frac(f.F[loops[std::size_t(l)].front()]), 1});
+    std::sort(v.begin(), v.end());
+    std::vector<std::pair<double, int>> kept;
+    for (const auto& e : v) {
+      if (!kept.empty() && e.first - kept.back().first < options.same_level) {
+        if (e.second) kept.back() = e;  // a rim's value wins
+        continue;
+      }
+      kept.push_back(e);
+    }
+    if (kept.size() > 1 && kept.front().first + 1 - kept.back().first < options.same_level) {
+      if (kept.back().second && !kept.front().second) kept.front() = kept.back();  // a rim's value wins
+      kept.pop_back();
+      std::sort(kept.begin(), kept.end());
+    }
+    for (const auto& e : kept) f.levels.push_back(e.first);
+    const double gap = smallest_gap(f.levels);
+    if (f.levels.empty() || gap < options.min_gap) {
+      failures += "; critical levels " + std::to_string(gap) + " apart (thinner than min_gap)";
+      continue;
+    }
+    f.w1.resize(n);
+    std::vector<double> mag(n);
+    for (std::size_t i = 0; i < n; ++i) f.w1[i] = -normals[i].cross(f.w2[i]), mag[i] = f.w1[i].norm();
+    std::nth_element(mag.begin(), mag.begin() + std::ptrdiff_t(n / 2), mag.end());
+    f.I = integrate_least_squares(solver, x, f.w1, J);
+    f.residual = interior_residual(f.I, f.w1) / (h * mag[n / 2]);
+    log::detail("patches: candidate form with " + std::to_string(f.zeros.count) + " interior zeros, " +
+                std::to_string(f.zeros.on_boundary) + " on the rims, " + std::to_string(f.levels.size()) +
+                " critical levels, smallest gap " + std::to_string(gap) + ", integration residual " +
+                std::to_string(f.residual) + " spacing·|ω|");
+    const bool good = f.residual < options.max_residual;
+    if (f.residual < best.residual) best = std::move(f);
+    if (good) break;
+  }
+  if (best.c.empty())
+    throw Error("patches: no combination of the handle forms has the " + std::to_string(2 * g - 2 + b) +
+                " zeros (2g - 2 + b, rim zeros counting one half) a genus-" + std::to_string(g) + " surface with " +
+                std::to_string(b) + " boundaries requires, with critical levels at least " +
+                std::to_string(options.min_gap) + " of the period apart" + failures);
+  if (best.residual > options.fail_residual)
+    throw Error("patches: every candidate 1-form integrates with an rms residual of at least " +
+                std::to_string(best.residual) + " spacing·|ω| (bound " + std::to_string(options.fail_residual) +
+                "): the harmonic forms are not co-closed; resample more densely or use fewer operator neighbours");
+
+  LevelForm level;
+  level.F = best.F;
+  level.circular = true;
+  level.w1 = best.w1;
+  level.w2 = best.w2;
+  level.T1 = best.I.theta;
+  level.p1 = best.I.periods;
+  for (int j = 0; j < nl; ++j) {
+    int c2 = 0;
+    for (int k = 0; k < g2; ++k) c2 += best.c[std::size_t(k)] * hb.symplectic(k, j);
+    level.c2.push_back(double(c2));
+  }
+  for (int l = 1; l < b; ++l) level.c2.push_back(0.0);  // the rim-to-rim path cuts: θ2 is single valued there
+  for (const ZeroPoint& z : best.zeros.zeros) level.zeros.push_back(z.point);
+  level.rim_zeros = best.zeros.boundary_points;
+  level.levels = best.levels;
+  level.rim = rim_of;
+  level.loops = loops;
+  level.partial = best.partial;
+  const double sigma = cut_into_cylinders(cloud, grad, cuts, level, options, out);
+  // Periods of ω = ω1 + iω2: on the canonical loops a_k, b_k (line integrals along the traced loops), then
+  // around rims 1 .. b − 1.
+  out.periods.clear();
+  for (int k = 0; k < g2; ++k) {
+    double p1 = 0, p2 = 0;
+    for (int j = 0; j < nl; ++j) {
+      const int c = hb.symplectic(k, j);
+      if (!c) continue;
+      p1 += c * loop_integral(hb.loops[std::size_t(j)].nearest, x, best.w1);
+      p2 += c * loop_integral(hb.loops[std::size_t(j)].nearest, x, best.w2);
+    }
+    out.periods.push_back({sigma * p1, sigma * p2});
+  }
+  for (int l = 1; l < b; ++l)
+    out.periods.push_back({sigma * loop_integral(loops[std::size_t(l)], x, best.w1),
+                           sigma * loop_integral(loops[std::size_t(l)], x, best.w2)});
+  out.basis = holomorphic_basis(hb);
+  out.combination.clear();  // ω2 = ∇θ2 = σ (Σ c_k ω_k + Σ d_l ∇f_l): handle coefficients, then boundary ones
+  for (int c : best.c) out.combination.push_back(sigma * c);
+  for (double v : d) out.combination.push_back(sigma * v);
+  timer.set_extra(std::to_string(out.patches.size()) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
+                  std::to_string(level.levels.size()) + " critical levels, " + std::to_string(level.rim_zeros.size()) +
+                  " rim zeros");
 }
 
 }  // namespace ps::param

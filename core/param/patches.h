@@ -66,6 +66,8 @@ struct PatchOptions {
   // in {-1, 0, 1} are tried, most uniform |ω| first (variance of log |ω|), and the first with 2g − 2 zeros
   // whose critical levels are at least min_gap apart is kept.
   std::vector<int> form;
+  // Genus >= 1 with b >= 2 boundaries: real coefficients of the b − 1 boundary forms added to ω2 (empty: 0).
+  std::vector<double> boundary;
   // Critical levels closer than this (fraction of the unit period of θ2) count as one level (zeros at
   // the same height, e.g. by symmetry).
   double same_level = 0.01;
@@ -99,5 +101,21 @@ void decompose_into_patches(const pointcloud::Cloud& cloud, const Laplacian& lap
 void decompose_boundary_forms(const pointcloud::Cloud& cloud, const GradientOperator& grad, const FormsChart& fc,
                               const std::vector<std::vector<int>>& loops, const PatchOptions& options,
                               Parameterization& out);
+
+// Genus g >= 1 with b >= 1 boundaries (a torus with holes): the level form is θ2 = Σ c_k h_k + Σ d_l f_l,
+// h_k the 2g handle functions of `hb` (canonical rows of its symplectic basis: jump c across the loops, 0 on
+// every rim), integer c_k (PatchOptions::form, default: {-1, 0, 1} combinations, most uniform |ω| first),
+// f_l the boundary functions with real d_l (PatchOptions::boundary, default 0). θ2 is circle valued and
+// constant on each rim (0 on rim 0, d_l on rim l). Its zeros: 2g − 2 + b with rim zeros counting one half
+// (zeros.h). With b = 1 the flux of every closed form through the rim is 0, so ∂θ2/∂ν changes sign along
+// it: the rim carries zeros and is part of the critical level θ2 = 0, which also holds the level curves that
+// leave the rim at its zeros. The pieces on both sides of that level meet the rim in free intervals and each
+// other across those curves (seams covering the rest of the side). θ1 = ∫ω1 on the surface cut along the
+// homology loops and, with b >= 2, along a path from each rim l >= 1 to rim 0 (ω1's period around rim l is
+// the flux through it). Periods: on a_1, b_1, ..., then around rims 1 .. b − 1; basis holomorphic_basis(hb);
+// combination c then d (coefficients of ω2). zeros: interior ones, then one point per rim zero.
+void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
+                               const HomologyBasis& hb, const PatchOptions& options, const HarmonicOptions& solver,
+                               Parameterization& out);
 
 }  // namespace ps::param

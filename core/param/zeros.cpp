@@ -62,10 +62,12 @@ ZeroPoints find_zeros(const pointcloud::Cloud& cloud, const Points& omega1, int 
     }
     for (std::size_t k = 0; k < m; ++k)
       for (int d = -2; d <= 2; ++d) smooth[k] += v[(k + m + std::size_t(d + int(m))) % m];
-    int changes = 0;
     for (std::size_t k = 0; k < m; ++k)
-      if ((smooth[k] > 0) != (smooth[(k + 1) % m] > 0)) ++changes;
-    z.on_boundary += changes;
+      if ((smooth[k] > 0) != (smooth[(k + 1) % m] > 0)) {
+        ++z.on_boundary;
+        // The loop point nearer the zero crossing of the smoothed normal component.
+        z.boundary_points.push_back(std::abs(smooth[k]) <= std::abs(smooth[(k + 1) % m]) ? loop[k] : loop[(k + 1) % m]);
+      }
   }
   timer.set_extra(std::to_string(z.count) + " zeros, " + std::to_string(z.on_boundary) + " on the boundary");
   if (expected >= 0 && 2 * z.count + z.on_boundary != 2 * expected) {

@@ -34,6 +34,8 @@ struct ZeroPoints {
   //   count + on_boundary / 2 = 2g − 2 + b.
   // Measured: each handle form of a torus with one hole has no interior zero and 2 on the rim.
   int on_boundary = 0;
+  // The loop point at each of those sign changes (one per boundary zero, in loop order; same count).
+  std::vector<int> boundary_points;
 };
 
 // omega1: one tangent vector per point. expected >= 0: throw ps::Error when count + on_boundary / 2 differs
