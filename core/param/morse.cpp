@@ -182,6 +182,7 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
   auto found = find_indexed_points(cloud, m.gradient, changes, excluded, singular, options.index);
 
   int extra_extrema = 0, unreliable = 0, dropped = 0;
+  std::vector<int> extremum_points;  // where the extra extrema are, for the error (the user's next look)
   for (auto& c : found) {
     if (c.touches_singular) {
       ++dropped;
@@ -198,8 +199,10 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
       log::detail(line);
     }
     if (!c.reliable) ++unreliable;
-    if (c.index > 0) extra_extrema += c.index;
-    else {
+    if (c.index > 0) {
+      extra_extrema += c.index;
+      extremum_points.push_back(c.point);
+    } else {
       m.saddle_count -= c.index;
       m.saddles.push_back(c);
     }
@@ -208,7 +211,16 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
   m.euler = m.extrema + extra_extrema - m.saddle_count;
   std::ostringstream what;
   what << "found " << m.extrema << " extrema (the Dirichlet sets)";
-  if (extra_extrema) what << " plus " << extra_extrema << " other extrema";
+  if (extra_extrema) {
+    what << " plus " << extra_extrema << " other extrema (";
+    for (std::size_t e = 0; e < std::min<std::size_t>(3, extremum_points.size()); ++e) {
+      const Vec3& x = cloud.position(std::size_t(extremum_points[e]));
+      char at[96];
+      std::snprintf(at, sizeof at, "%s(%.3g, %.3g, %.3g)", e ? ", " : "at ", x.x(), x.y(), x.z());
+      what << at;
+    }
+    what << (extremum_points.size() > 3 ? ", ...)" : ")");
+  }
   what << " and " << m.saddle_count << " saddles";
   if (unreliable) what << " (" << unreliable << " decided on an unreliable ring)";
   if (dropped) what << " (" << dropped << " candidates next to the Dirichlet sets or the boundary ignored)";

@@ -296,6 +296,15 @@ TEST(Homology, DoubleTorusPeriodMatrixAndZeros) {
 // === Genus 2 through ps::param::parameterize: the patch decomposition (paper §3.2 steps 1-4).
 namespace {
 
+// A closed genus-g map from ps::param::parameterize: 2g forms, 2g − 2 zeros (none on a torus), and its mean
+// distortion σ1/σ2 below `max_distortion`. Fatal (ASSERT) when the genus is wrong: nothing else is meaningful.
+void expect_closed_map(const param::Parameterization& p, int genus, double max_distortion) {
+  ASSERT_EQ(p.genus, genus);
+  EXPECT_EQ(p.forms, 2 * genus);
+  EXPECT_EQ(int(p.zeros.size()), std::max(0, 2 * genus - 2));
+  EXPECT_LT(p.distortion_mean, max_distortion);
+}
+
 // For every neighbour pair in different patches (or across a patch's own periodic sides): the seam whose
 // interval holds the lower point must carry its θ, advanced by the local increment ∫ω, onto the other
 // point's θ. Returns the worst mismatch (model units) and counts the pairs no seam explains.
@@ -337,9 +346,8 @@ TEST(Patches, DoubleTorusCylindersAndSeams) {
   // except 8,000 / seed 2, where a homology cut has label conflicts and parameterize names them).
   auto c = shapes::double_torus(1.0, 0.3, sampling(10000));
   auto p = param::parameterize(c);
-  ASSERT_EQ(p.genus, 2);
-  EXPECT_EQ(p.forms, 4);
-  EXPECT_EQ(p.zeros.size(), 2u);
+  expect_closed_map(p, 2, 1.05);
+  if (HasFatalFailure()) return;
   EXPECT_EQ(p.basis.size(), 4u);
   ASSERT_GE(p.patches.size(), 2u);
   std::vector<int> seen(c.size(), 0);
@@ -381,7 +389,6 @@ TEST(Patches, DoubleTorusCylindersAndSeams) {
   EXPECT_GT(checked, 100);
   EXPECT_LE(unexplained, checked / 100);
   EXPECT_LT(worst, c.spacing());
-  EXPECT_LT(p.distortion_mean, 1.05);
 }
 
 // === knot1.off (libcgal-demo, 3,200 vertices, a trefoil tube ~0.1 wide at spacing 0.024; issue 3
@@ -411,23 +418,15 @@ TEST(Homology, Knot1FormsHaveIntegerPeriodsAndNoZeros) {
   auto pm = param::period_matrix(c, hb);
   EXPECT_GT(pm.min_imaginary_eigenvalue, 0);
   for (const auto& w : hb.forms) EXPECT_EQ(param::find_zeros(c, w, 0).count, 0);
-  // Through ps.parameterize: genus 1, 2 forms, 0 zeros.
-  auto p = param::parameterize(c);
-  EXPECT_EQ(p.genus, 1);
-  EXPECT_EQ(p.forms, 2);
-  EXPECT_EQ(p.zeros.size(), 0u);
-  EXPECT_LT(p.distortion_mean, 1.05);  // measured 1.0237
+  // Through ps.parameterize: genus 1, 2 forms, 0 zeros; distortion measured 1.0237.
+  expect_closed_map(param::parameterize(c), 1, 1.05);
 }
 
 // === The 8,000-point double torus, seed 2: one descending loop passes a lower saddle on both sides, and
 // point labels gave its cut 5 conflicting pairs (a clear error in session 2). Cuts by edge crossings.
 TEST(Patches, DoubleTorusSeed2WithEdgeCrossingCuts) {
-  auto c = shapes::double_torus(1.0, 0.3, sampling(8000, 2));
-  auto p = param::parameterize(c);
-  EXPECT_EQ(p.genus, 2);
-  EXPECT_EQ(p.forms, 4);
-  EXPECT_EQ(p.zeros.size(), 2u);
-  EXPECT_LT(p.distortion_mean, 1.02);  // measured 1.0061
+  // Genus 2, 4 forms, 2 zeros; distortion measured 1.0061.
+  expect_closed_map(param::parameterize(shapes::double_torus(1.0, 0.3, sampling(8000, 2))), 2, 1.02);
 }
 
 // === Genus 1 with boundaries (issue 3: 2g + b − 1 forms): a torus with one and with two cut_hole holes. The
@@ -469,9 +468,16 @@ TEST(Homology, TorusWithHolesHas2gPlusBMinus1Forms) {
   }
 }
 
-// === femur.off (issue 3 acceptance 2, not met): its two handles are smaller than the sampling around them
-// (docs/param-topology.md, measured against the mesh), so the point Morse function cannot be fair there. It
-// must end in a clear error naming the counts, never in a wrong genus.
+// === femur.off (issue 3 acceptance 2, not met: its genus is not in its vertices). Each of the mesh's two
+// handles is a neck whose shortest non-trivial cycle is a non-face triangle of 3 vertices, edges 0.0029–0.0043
+// and 0.0009–0.0015: its vertices are among one another's 16 nearest neighbours (16th-neighbour distances
+// >= 0.0067), so every operator's neighbourhood spans the neck. The whole genus-1 piece fits in a ball of
+// radius 0.01. Ground truth, measured with the mesh in a throwaway driver
+// (docs/param-topology.md "femur.off"): cutting the mesh along the two triangles, capping one side and
+// fan-filling the other gives a closed, oriented, embedded (CGAL: no self-intersection) genus-0 triangle mesh on
+// exactly the same 3,897 vertex positions (15 faces changed, new edges <= 0.0094). So no method that reads
+// only the points can return genus 2 here without returning it for that sphere too. The product must end in a
+// clear error that names the counts and where the extra extrema are, never in a wrong genus.
 TEST(Morse, FemurHandlesBelowTheSamplingAreAClearError) {
   pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/femur.off").data.positions);
   try {
@@ -480,6 +486,6 @@ TEST(Morse, FemurHandlesBelowTheSamplingAreAClearError) {
   } catch (const Error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("Morse function is not fair"), std::string::npos) << what;
-    EXPECT_NE(what.find("other extrema"), std::string::npos) << what;
+    EXPECT_NE(what.find("other extrema (at ("), std::string::npos) << what;
   }
 }
