@@ -20,18 +20,12 @@
 #include "core/param/zeros.h"
 #include "core/pointcloud/mls_projection.h"
 #include "core/pointcloud/shapes.h"
+#include "tests/param/seam_residual.h"
 
 using namespace ps;
 namespace shapes = ps::pointcloud::shapes;
 
 namespace {
-
-shapes::Sampling sampling(int n, std::uint64_t seed = 1) {
-  shapes::Sampling s;
-  s.n = n;
-  s.seed = seed;
-  return s;
-}
 
 double torus_distance(const Vec3& y, double R, double r) {
   return std::abs(std::hypot(std::hypot(y.x(), y.y()) - R, y.z()) - r);
@@ -54,11 +48,19 @@ std::pair<double, double> projection_error(const pointcloud::Cloud& c, double of
   return {sum / trials, worst};
 }
 
+// The homology chain on the operators parameterize uses: the robust Laplacian over 30 neighbours and the
+// gradient over `gradient_k` (16 on the analytic shapes here, 24 as parameterize's default).
+param::HomologyBasis homology_of(const pointcloud::Cloud& c, int gradient_k) {
+  const auto lap = param::make_laplacian(c, "robust", 30);
+  const param::GradientOperator grad(c, gradient_k);
+  return param::homology_basis(c, lap, grad);
+}
+
 }  // namespace
 
 // === MLS projection (Alexa et al. 2003): analytic distance to the surface after projecting.
 TEST(MlsProjection, SphereAccuracyAndNormals) {
-  auto c = shapes::sphere(1.0, sampling(3000));
+  auto c = shapes::sphere(1.0, {3000, 1});
   auto [mean, worst] = projection_error(c, 1.0, [](const Vec3& y) { return std::abs(y.norm() - 1); });
   // Spacing ≈ 0.05: the plane alone would leave ≈ h²/2 ≈ 1e-3; the quadratic fit is far below.
   EXPECT_LT(mean, 1e-4);
@@ -71,14 +73,14 @@ TEST(MlsProjection, SphereAccuracyAndNormals) {
 }
 
 TEST(MlsProjection, TorusAccuracyFromFarther) {
-  auto c = shapes::torus(2.0, 1.0, sampling(4000));
+  auto c = shapes::torus(2.0, 1.0, {4000, 1});
   auto [mean, worst] = projection_error(c, 3.0, [](const Vec3& y) { return torus_distance(y, 2, 1); });
   EXPECT_LT(mean, 3e-4);
   EXPECT_LT(worst, 3e-3);
 }
 
 TEST(MlsProjection, RejectsBadInput) {
-  auto c = shapes::sphere(1.0, sampling(500));
+  auto c = shapes::sphere(1.0, {500, 1});
   pointcloud::MlsProjector mls(c);
   EXPECT_THROW(mls.project(Vec3(std::nan(""), 0, 0)), Error);
   pointcloud::MlsOptions o;
@@ -88,7 +90,7 @@ TEST(MlsProjection, RejectsBadInput) {
 
 // === Integral curves: the gradient of the height z on a sphere flows along meridians to the pole.
 TEST(Trace, SphereMeridianReachesPoleOnSurface) {
-  auto c = shapes::sphere(1.0, sampling(3000));
+  auto c = shapes::sphere(1.0, {3000, 1});
   std::vector<Vec3> field(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Vec3& n = c.normals()[i];
@@ -111,7 +113,7 @@ TEST(Trace, SphereMeridianReachesPoleOnSurface) {
 
 // === Critical points by index and the genus found from the counts.
 TEST(Morse, SphereHasNoSaddle) {
-  auto c = shapes::sphere(1.0, sampling(3000));
+  auto c = shapes::sphere(1.0, {3000, 1});
   auto m = param::fair_morse_function(c);
   EXPECT_EQ(m.genus, 0);
   EXPECT_EQ(m.saddle_count, 0);
@@ -120,7 +122,7 @@ TEST(Morse, SphereHasNoSaddle) {
 }
 
 TEST(Morse, TorusHasTwoSaddlesOnTheInnerEquator) {
-  auto c = shapes::torus(2.0, 1.0, sampling(4000));
+  auto c = shapes::torus(2.0, 1.0, {4000, 1});
   auto m = param::fair_morse_function(c);
   EXPECT_EQ(m.genus, 1);
   ASSERT_EQ(m.saddle_count, 2);
@@ -140,12 +142,12 @@ TEST(Morse, TorusHasTwoSaddlesOnTheInnerEquator) {
 }
 
 TEST(Morse, OpenSurfacesCountBoundariesAsExtrema) {
-  auto cylinder = shapes::cylinder(1.0, 3.0, sampling(3000));
+  auto cylinder = shapes::cylinder(1.0, 3.0, {3000, 1});
   auto m = param::fair_morse_function(cylinder);
   EXPECT_EQ(m.boundaries, 2);
   EXPECT_EQ(m.saddle_count, 0);
   EXPECT_EQ(m.genus, 0);
-  auto plate = shapes::plate(2.0, 1.0, sampling(2000));
+  auto plate = shapes::plate(2.0, 1.0, {2000, 1});
   auto p = param::fair_morse_function(plate);
   EXPECT_EQ(p.boundaries, 1);
   EXPECT_EQ(p.saddle_count, 0);
@@ -153,13 +155,13 @@ TEST(Morse, OpenSurfacesCountBoundariesAsExtrema) {
 }
 
 TEST(Morse, TooSmallCloudIsAnError) {
-  auto c = shapes::sphere(1.0, sampling(40));
+  auto c = shapes::sphere(1.0, {40, 1});
   EXPECT_THROW(param::fair_morse_function(c), Error);
 }
 
 TEST(CriticalPoints, RingWindingOfAnalyticFields) {
   // On the plate z = 0: the field (x, y) winds +1 around the origin, (x, -y) winds -1, a constant 0.
-  auto c = shapes::plate(2.0, 2.0, sampling(3000));
+  auto c = shapes::plate(2.0, 2.0, {3000, 1});
   int centre = c.nearest(Vec3::Zero());
   std::vector<Vec3> source(c.size()), saddle(c.size()), uniform(c.size(), Vec3(1, 0.5, 0));
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -182,7 +184,7 @@ TEST(CriticalPoints, RingWindingOfAnalyticFields) {
 
 // === Cuts: an analytic meridian of the torus is non-separating, a small circle on the sphere separates.
 TEST(Cut, SeparatingAndNonSeparatingLoops) {
-  auto torus = shapes::torus(2.0, 1.0, sampling(3000));
+  auto torus = shapes::torus(2.0, 1.0, {3000, 1});
   param::Loop meridian, longitude;
   for (int k = 0; k < 300; ++k) {
     double t = 2 * M_PI * k / 300;
@@ -205,7 +207,7 @@ TEST(Cut, SeparatingAndNonSeparatingLoops) {
   EXPECT_GT(plus, 50);
   EXPECT_GT(minus, 50);
 
-  auto sphere = shapes::sphere(1.0, sampling(3000));
+  auto sphere = shapes::sphere(1.0, {3000, 1});
   param::Loop circle;
   for (int k = 0; k < 200; ++k) {
     double t = 2 * M_PI * k / 200;
@@ -232,10 +234,8 @@ TEST(Homology, SymplecticBasis) {
 
 // === The whole chain on a torus of revolution: loops → cuts → param-core's periodic forms → τ; no zeros.
 TEST(Homology, TorusLoopsGiveTheModulus) {
-  auto c = shapes::torus(2.0, 1.0, sampling(5000));
-  auto lap = param::make_laplacian(c, "robust", 30);
-  param::GradientOperator grad(c, 16);
-  auto hb = param::homology_basis(c, lap, grad);
+  auto c = shapes::torus(2.0, 1.0, {5000, 1});
+  auto hb = homology_of(c, 16);
   ASSERT_EQ(hb.genus, 1);
   ASSERT_EQ(hb.loops.size(), 2u);
   ASSERT_EQ(hb.cuts.size(), 2u);
@@ -256,7 +256,7 @@ TEST(Homology, TorusLoopsGiveTheModulus) {
 
 TEST(Zeros, CountsByIndexAndNamesTheMismatch) {
   // On the plate, ω1 = ∇(x² − y²)/2 = (x, −y) is the real part of the holomorphic z dz: one simple zero.
-  auto c = shapes::plate(2.0, 2.0, sampling(3000));
+  auto c = shapes::plate(2.0, 2.0, {3000, 1});
   Points omega(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) omega[i] = Vec3(c.position(i).x(), -c.position(i).y(), 0);
   auto z = param::find_zeros(c, omega);
@@ -278,10 +278,8 @@ TEST(Zeros, CountsByIndexAndNamesTheMismatch) {
 
 // === Genus 2: 4 saddles, 4 independent loops, Riemann's relations, 2g − 2 = 2 zeros of every basis form.
 TEST(Homology, DoubleTorusPeriodMatrixAndZeros) {
-  auto c = shapes::double_torus(1.0, 0.3, sampling(6000));
-  auto lap = param::make_laplacian(c, "robust", 30);
-  param::GradientOperator grad(c, 16);
-  auto hb = param::homology_basis(c, lap, grad);
+  auto c = shapes::double_torus(1.0, 0.3, {6000, 1});
+  auto hb = homology_of(c, 16);
   ASSERT_EQ(hb.genus, 2);
   EXPECT_EQ(hb.morse.saddle_count, 4);
   ASSERT_EQ(hb.loops.size(), 4u);
@@ -321,16 +319,7 @@ double seam_mismatch(const pointcloud::Cloud& c, const param::Parameterization& 
       const Vec2 direct = p.theta[std::size_t(b)] - p.theta[a] - inc;
       if (p.patch[a] == p.patch[std::size_t(b)] && direct.norm() < 3 * c.spacing()) continue;
       ++*checked;
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& s : p.seams)
-        for (int dir = 0; dir < 2; ++dir) {
-          // Forward: a in patch_a near side_a; inverse: a in patch_b.
-          const int from = dir ? s.patch_b : s.patch_a, to = dir ? s.patch_a : s.patch_b;
-          if (from != p.patch[a] || to != p.patch[std::size_t(b)]) continue;
-          const Vec2 y = p.theta[a] + inc;
-          const Vec2 mapped = dir ? Vec2(s.rotation.transpose() * (y - s.translation)) : Vec2(s.rotation * y + s.translation);
-          best = std::min(best, (mapped - p.theta[std::size_t(b)]).norm());
-        }
+      const double best = test::seam_residual(p, int(a), b, inc);
       if (best > 3 * c.spacing())
         ++*unexplained;
       else
@@ -344,7 +333,7 @@ double seam_mismatch(const pointcloud::Cloud& c, const param::Parameterization& 
 TEST(Patches, DoubleTorusCylindersAndSeams) {
   // 10,000 points: mean σ1/σ2 1.0046, 3 cylinders, 13 seams (measured; 6,000–12,000 and seeds 1–2 alike,
   // except 8,000 / seed 2, where a homology cut has label conflicts and parameterize names them).
-  auto c = shapes::double_torus(1.0, 0.3, sampling(10000));
+  auto c = shapes::double_torus(1.0, 0.3, {10000, 1});
   auto p = param::parameterize(c);
   expect_closed_map(p, 2, 1.05);
   if (HasFatalFailure()) return;
@@ -405,11 +394,7 @@ TEST(Morse, Knot1IsATorusWithTheSparserGraph) {
 
 TEST(Homology, Knot1FormsHaveIntegerPeriodsAndNoZeros) {
   pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/knot1.off").data.positions);
-  auto lap = param::make_laplacian(c, "robust", 30);
-  param::GradientOperator grad(c, 24);
-  param::HomologyOptions o;
-  o.operator_k = 30;
-  auto hb = param::homology_basis(c, lap, grad, o);
+  auto hb = homology_of(c, 24);  // cut bands cover the 30-neighbour stencils (HomologyOptions' default)
   ASSERT_EQ(hb.genus, 1);
   ASSERT_EQ(hb.forms.size(), 2u);
   EXPECT_EQ(std::abs(hb.intersection(0, 1)), 1);
@@ -426,7 +411,7 @@ TEST(Homology, Knot1FormsHaveIntegerPeriodsAndNoZeros) {
 // point labels gave its cut 5 conflicting pairs (a clear error in session 2). Cuts by edge crossings.
 TEST(Patches, DoubleTorusSeed2WithEdgeCrossingCuts) {
   // Genus 2, 4 forms, 2 zeros; distortion measured 1.0061.
-  expect_closed_map(param::parameterize(shapes::double_torus(1.0, 0.3, sampling(8000, 2))), 2, 1.02);
+  expect_closed_map(param::parameterize(shapes::double_torus(1.0, 0.3, {8000, 2})), 2, 1.02);
 }
 
 // === Genus 1 with boundaries (issue 3: 2g + b − 1 forms): a torus with one and with two cut_hole holes. The
@@ -435,13 +420,11 @@ TEST(Patches, DoubleTorusSeed2WithEdgeCrossingCuts) {
 // around a hole); every basis form has 2g − 2 + b zeros counting those on a rim as halves (doubled surface).
 TEST(Homology, TorusWithHolesHas2gPlusBMinus1Forms) {
   for (int holes = 1; holes <= 2; ++holes) {
-    auto c = shapes::torus(2.0, 1.0, sampling(6000));
+    auto c = shapes::torus(2.0, 1.0, {6000, 1});
     c = c.cut_hole(Vec3(3, 0, 0), 0.5);
     if (holes == 2) c = c.cut_hole(Vec3(-3, 0, 0), 0.5);
     ASSERT_EQ(int(c.boundaries().loops.size()), holes);
-    auto lap = param::make_laplacian(c, "robust", 30);
-    param::GradientOperator grad(c, 24);
-    auto hb = param::homology_basis(c, lap, grad);
+    auto hb = homology_of(c, 24);
     const int g = 1, b = holes, n = 2 * g + b - 1;
     ASSERT_EQ(hb.genus, g);
     ASSERT_EQ(hb.boundaries, b);
