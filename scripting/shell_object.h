@@ -29,6 +29,10 @@ struct ShellObject {
   std::shared_ptr<void> fracture;
 };
 
+// Called by ps.restore with the restored object: a stage whose state came back with the shell (Shell::stage(),
+// fracture's cracks) fills in its members above. wrap_fracture.cpp sets it when the module opens.
+inline std::function<void(ShellObject&)> restored_stage_hook;
+
 constexpr const char* kShellType = "Shell";
 
 }  // namespace ps::lua

@@ -93,6 +93,7 @@ int l_fracture(lua_State* L) {
       for (const Seed& s : seeds) f->add_crack(*obj.shell, s.patch, s.points);
     } catch (...) {
       obj.shell->set_after_step({});  // a bad seed turns fracture off again (seeds before it stay cut)
+      obj.shell->set_stage(nullptr);
       throw;
     }
     obj.fracture = f;
@@ -138,7 +139,8 @@ int l_cracks(lua_State* L) {
 }
 
 // s:fracture_frames() → the updates in which cracks changed: {{step =, time =, nodes_before =, nodes_after =,
-// initiated =, grown =, arrested =, seconds =, cpu_seconds =, rebuild_seconds =, max_stress =}, ...}
+// initiated =, grown =, arrested =, seconds =, cpu_seconds =, rebuild_seconds =, max_stress =, in_process_zones =,
+// initiated_patch =, initiated_at = {u, v} (where a new crack started)}, ...}
 int l_fracture_frames(lua_State* L) {
   return guarded(L, "Shell:fracture_frames", [&] {
     check_max_args(L, 1);
@@ -162,6 +164,12 @@ int l_fracture_frames(lua_State* L) {
       set_field(L, "cpu_seconds", fr.cpu_seconds);
       set_field(L, "rebuild_seconds", fr.rebuild_seconds);
       set_field(L, "max_stress", fr.max_stress);
+      set_field(L, "in_process_zones", double(fr.in_process_zones));
+      if (fr.initiated > 0) {
+        set_field(L, "initiated_patch", double(fr.initiated_patch + 1));
+        push_vec2(L, fr.initiated_at);
+        lua_setfield(L, -2, "initiated_at");
+      }
       lua_rawseti(L, -2, ++row);
     }
     return 1;
@@ -171,6 +179,14 @@ int l_fracture_frames(lua_State* L) {
 }  // namespace
 
 void open_fracture(lua_State* L) {
+  // ps.restore of a fractured shell: the core restores the cracks (section CRAK), the object gets them here.
+  fracture::register_checkpoint_reader();
+  restored_stage_hook = [](ShellObject& obj) {
+    auto f = std::dynamic_pointer_cast<fracture::Fracture>(obj.shell ? obj.shell->stage() : nullptr);
+    if (!f) return;
+    obj.fracture = f;
+    obj.domain_lines = [f] { return f->polylines(); };
+  };
   luaL_getmetatable(L, kShellType);
   if (lua_type(L, -1) != LUA_TTABLE) {
     lua_pop(L, 1);

@@ -24,14 +24,6 @@ constexpr const char* kSelection = "Selection";
 
 ShellObject& shell_object(lua_State* L) { return check_object<ShellObject>(L, 1, kShell, "self (use ':' to call methods)"); }
 
-// Cracks are not stored in a checkpoint yet (core/shell/checkpoint.h reserves kCrackSection): a shell with
-// fracture on would restore without its cracks and fail the node check, so it is refused when written.
-void refuse_fracture(const ShellObject& obj) {
-  if (obj.fracture)
-    throw ArgError("checkpoints of a shell with fracture turned on are not supported yet (its cracks and "
-                   "inserted nodes are not stored, so the run could not resume exactly)");
-}
-
 Shell& self(lua_State* L) {
   auto& obj = check_object<ShellObject>(L, 1, kShell, "self (use ':' to call methods)");
   if (!obj.shell) throw ArgError("self is not a valid Shell");
@@ -386,7 +378,6 @@ int l_run(lua_State* L) {
       o.checkpoint_path = c.string("path", "");
       o.checkpoint_every = int(c.integer("every", 100));
       if (o.checkpoint_every < 1) throw ArgError("option checkpoint.every must be at least 1");
-      refuse_fracture(shell_object(L));
     } else if (lua_type(L, -1) != LUA_TNIL) {
       throw ArgError("option 'checkpoint' must be a table {path =, every =}");
     }
@@ -531,7 +522,6 @@ int l_export_domain(lua_State* L) {
 int l_checkpoint(lua_State* L) {
   return guarded(L, "Shell:checkpoint", [&] {
     check_max_args(L, 2);
-    refuse_fracture(shell_object(L));
     self(L).checkpoint(check_string(L, 2, "path"));
     return 0;
   });
@@ -572,6 +562,7 @@ int l_restore(lua_State* L) {
         obj->forces.push_back({c.points, [f](double) { return f; }});
       }
     }
+    if (restored_stage_hook) restored_stage_hook(*obj);  // fracture's cracks (Shell::stage)
     push_object(L, obj, kShell);
     if (alone)
       push_object(L, param, kParamType);

@@ -4,5 +4,6 @@ add_library(ps_fracture STATIC
   segment.cpp
   crack.cpp
   transparency.cpp
-  fracture.cpp)
+  fracture.cpp
+  fracture_checkpoint.cpp)
 target_link_libraries(ps_fracture PUBLIC ps_shell ps_param ps_io ps_common PRIVATE pointshell_warnings)

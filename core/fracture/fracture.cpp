@@ -111,6 +111,19 @@ FractureFrame Fracture::update(shell::Shell& shell) {
     if (ok[i]) f.max_stress = std::max(f.max_stress, sigma[i]);
   }
 
+  // The active tips as the stress above was computed with them: their process zones (3.) are zones of this
+  // field. (Measured: with the tips after growth, a tear that reached the far edge in this update left its last
+  // over-stressed ligament without a tip, and a crack started beside it there.)
+  struct Tip {
+    int patch;
+    Vec2 p;
+  };
+  std::vector<Tip> tips;
+  for (const Crack& c : cracks_) {
+    if (c.front == TipState::active) tips.push_back({c.pieces.front().patch, c.pieces.front().points.front()});
+    if (c.back == TipState::active) tips.push_back({c.back_patch(), c.back_point()});
+  }
+
   // 2. Growth of the active tips, with σ₁ read half a cell ahead of each.
   const int count = int(cracks_.size());
   for (int k = 0; k < count; ++k) {
@@ -183,43 +196,82 @@ FractureFrame Fracture::update(shell::Shell& shell) {
     }
   }
 
-  // 3. Initiation at the most stressed site (one per step).
+  // 3. Initiation (one per step) at a stress maximum outside the process zones of the active tips.
   if (int(cracks_.size()) < options_.max_cracks) {
     const CrackView cv = view(cracks_, domain_, 0);
-    // A tip's singular field σ ≈ σ∞ √(a / 2r) exceeds 1.5 σ∞ out to r ≈ a / 4.5 (a: the crack length, edge
-    // crack; half length, centre crack): sites within half the crack's length of a tip are its own stress,
-    // not a new crack (measured: without this a notch spawned 8 cracks ahead of its tip in 8 updates).
-    struct Tip {
-      int patch;
-      Vec2 p;
-      double zone;
-    };
-    std::vector<Tip> tips;
-    for (const Crack& c : cracks_) {
-      const double zone = 0.5 * c.length();
-      if (c.front == TipState::active) tips.push_back({c.pieces.front().patch, c.pieces.front().points.front(), zone});
-      if (c.back == TipState::active) tips.push_back({c.back_patch(), c.back_point(), zone});
+    const std::size_t n = sites_.size();
+    // In original cells: node insertion makes the cells near a crack smaller, not its stress field.
+    std::vector<double> base(n), ratio(n, 0);
+    std::vector<char> secondary(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Site& s = sites_[i];
+      const int base_leaf = base_tree_.locate(s.patch, s.theta);
+      base[i] = base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : s.cell;
+      if (!ok[i]) continue;
+      secondary[i] = distance_to_cracks(cv, s.patch, s.theta) < options_.exclusion * base[i];
+      ratio[i] = sigma[i] / (secondary[i] ? options_.secondary * sc : sc);
     }
+    auto linked = [&](std::size_t i, std::size_t j, double cells) {
+      return sites_[i].patch == sites_[j].patch &&
+             (sites_[i].theta - sites_[j].theta).cwiseAbs().maxCoeff() <= cells * std::max(base[i], base[j]);
+    };
+    // A tip's process zone: the sites within `exclusion` cells of it, and the over-stressed sites (σ₁ ≥ σc)
+    // connected to those through over-stressed neighbours. Their stress is the tip's field (√(a/2r) near it;
+    // under a fixed force also the higher net stress, and the bending, of the ligament it leaves), which the
+    // tip's own growth relieves: reading it as new cracks started them all over the ligament ahead of a tear
+    // (scenario 401 before this rule; docs/fracture.md), and between two notches whose tips read less than the
+    // net-section bending between them (1.24 σc there). A new crack needs an over-stressed region of its own.
+    std::vector<char> zone(n, 0);
+    // Where loads and point supports act (Saint-Venant): within `exclusion` cells of a loaded point or of a pin
+    // (a support of at most 4 points) the stress is the idealized load's (a force spread evenly over a
+    // selection's points overloads its corners; a pin's reaction is a point force), not the material's. Measured:
+    // the notched plate pulled dynamically started cracks at the loaded edges' corners at 1.0 σc and at the
+    // pinned mid-edge point at 1.3 σc, while its notch tip read 4.2 σc; the corner cracks then left shape functions
+    // with too few nodes. Cracks may still run into these zones; they do not start there.
+    std::vector<char> loaded(n, 0);
+    for (const shell::SetupCall& call : shell.setup_calls()) {
+      using K = shell::SetupCall::Kind;
+      const bool load = call.kind == K::force || call.kind == K::moment;
+      const bool pin = (call.kind == K::fix || call.kind == K::clamp || call.kind == K::symmetry) && call.points.size() <= 4;
+      if (!load && !pin) continue;
+      for (int pt : call.points) {
+        const std::size_t q = std::size_t(pt);
+        if (q >= param_->theta.size()) continue;
+        for (std::size_t i = 0; i < n; ++i)
+          if (!loaded[i] && sites_[i].patch == param_->patch[q] &&
+              (sites_[i].theta - param_->theta[q]).cwiseAbs().maxCoeff() < options_.exclusion * base[i])
+            loaded[i] = 1;
+      }
+    }
+    auto fill = [&](int patch, const Vec2& tip) {
+      std::vector<std::size_t> queue;
+      for (std::size_t i = 0; i < n; ++i)
+        if (sites_[i].patch == patch && (sites_[i].theta - tip).norm() < options_.exclusion * base[i] && !zone[i])
+          zone[i] = 1, queue.push_back(i);
+      for (std::size_t q = 0; q < queue.size(); ++q)
+        for (std::size_t j = 0; j < n; ++j)
+          if (!zone[j] && ok[j] && sigma[j] >= sc && linked(queue[q], j, 1.5)) zone[j] = 1, queue.push_back(j);
+    };
+    for (const Tip& t : tips) fill(t.patch, t.p);
     int best = -1;
     double best_ratio = 1;
     bool best_secondary = false;
-    for (std::size_t i = 0; i < sites_.size(); ++i) {
-      if (!ok[i]) continue;
-      const Site& s = sites_[i];
-      // In original cells: node insertion makes the cells near a crack smaller, not its stress field.
-      const int base_leaf = base_tree_.locate(s.patch, s.theta);
-      const double reach = options_.exclusion * (base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : s.cell);
-      bool near_tip = false;
-      for (const Tip& t : tips)
-        near_tip = near_tip || (t.patch == s.patch && (t.p - s.theta).norm() < std::max(reach, t.zone));
-      if (near_tip) continue;
-      const bool secondary = distance_to_cracks(cv, s.patch, s.theta) < reach;
-      const double ratio = sigma[i] / (secondary ? options_.secondary * sc : sc);
-      if (ratio > best_ratio) {
-        best_ratio = ratio;
-        best = int(i);
-        best_secondary = secondary;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(ratio[i] > 1)) continue;
+      if (zone[i]) {
+        ++f.in_process_zones;
+        continue;
       }
+      if (loaded[i] || !(ratio[i] > best_ratio)) continue;
+      // A stress maximum: no site within `exclusion` cells is more stressed (relative to its threshold). A site
+      // on the flank of a maximum (a tip's or another site's) is that maximum's stress, not a crack of its own.
+      bool maximum = true;
+      for (std::size_t j = 0; j < n && maximum; ++j)
+        maximum = !(j != i && ratio[j] > ratio[i] && linked(i, j, options_.exclusion));
+      if (!maximum) continue;
+      best_ratio = ratio[i];
+      best = int(i);
+      best_secondary = secondary[i];
     }
     if (best >= 0) {
       const Site& s = sites_[std::size_t(best)];
@@ -242,6 +294,8 @@ FractureFrame Fracture::update(shell::Shell& shell) {
         cracks_.pop_back();  // a site on a corner: nothing grew
       } else {
         ++f.initiated;
+        f.initiated_patch = s.patch;
+        f.initiated_at = s.theta;
       }
     }
   }
@@ -397,6 +451,10 @@ void Fracture::rebuild(shell::Shell& shell, FractureFrame* frame) {
     vn.segment<3>(3 * I) = has_v ? fv.nodal[std::size_t(I)] : Vec3::Zero();
   }
   shell.rebuild(std::move(nd), std::move(un), std::move(vn));
+  built_ = true;
+  built_cracks_ = cracks_;
+  built_transparency_ = to;
+  built_reach_ = reach;
   sites_for_ = nullptr;
   refresh_sites(shell);
   if (frame) {
@@ -449,8 +507,10 @@ std::vector<io::Polyline> Fracture::polylines() const {
 std::shared_ptr<Fracture> enable_fracture(shell::Shell& shell, std::shared_ptr<const pointcloud::Cloud> cloud,
                                           std::shared_ptr<const param::Parameterization> param,
                                           const FractureOptions& options) {
+  register_checkpoint_reader();
   auto f = std::make_shared<Fracture>(std::move(cloud), std::move(param), shell, options);
   shell.set_after_step([f](shell::Shell& s) { f->update(s); });
+  shell.set_stage(f);
   return f;
 }
 

@@ -23,6 +23,7 @@
 #include "core/fracture/crack.h"
 #include "core/fracture/transparency.h"
 #include "core/io/point_data.h"
+#include "core/shell/checkpoint.h"
 #include "core/shell/shell.h"
 
 namespace ps::fracture {
@@ -48,13 +49,18 @@ struct FractureFrame {
   int initiated = 0, grown = 0, arrested = 0, seams_crossed = 0;
   int nodes_before = 0, nodes_after = 0;
   bool rebuilt = false;
+  int initiated_patch = -1;      // where the new crack started (its centre), if one did
+  Vec2 initiated_at = Vec2::Zero();
+  int in_process_zones = 0;      // sites above their threshold left alone: inside an active tip's process zone
   double max_stress = 0;         // largest σ₁ over the node sites
   double seconds = 0;            // wall time of the update (stress, growth, refinement, rebuild, transfer)
   double cpu_seconds = 0;        // process CPU time of the same (what BENCHMARKS compares on a shared machine)
   double rebuild_seconds = 0;
 };
 
-class Fracture {
+// The fracture stage of a shell: its cracks, and what the model's rebuilds depend on. It is the shell's
+// ShellStage, so checkpoints store it (section CRAK, fracture_checkpoint.cpp) and a restore resumes it.
+class Fracture : public shell::ShellStage {
  public:
   Fracture(std::shared_ptr<const pointcloud::Cloud> cloud, std::shared_ptr<const param::Parameterization> param,
            const shell::Shell& shell, const FractureOptions& options);
@@ -73,6 +79,13 @@ class Fracture {
   // Crack pieces as polylines at (θ1, θ2, 0), kind io::line_kind::crack, tag = patch.
   std::vector<io::Polyline> polylines() const;
 
+  // Checkpoints (fracture_checkpoint.cpp): the options, the original tree, the cracks, the cracks and
+  // transparency the model was last rebuilt with, the time of the last update and the update history.
+  std::uint32_t section_tag() const override { return shell::kCrackSection; }
+  std::string checkpoint_bytes() const override;
+  // The reader of a CRAK section (registered by register_checkpoint_reader).
+  static shell::StageRestore read_checkpoint(const shell::StageSource& source);
+
  private:
   struct Site {
     int patch = 0;
@@ -85,12 +98,20 @@ class Fracture {
   bool crack_direction(const shell::Shell& shell, const shell::ShapeValues& s, double& sigma, Vec2& c) const;
   double local_cell(const shell::Discretization& d, int patch, const Vec2& theta) const;
 
+  Fracture() = default;  // read_checkpoint fills it in
+
   std::shared_ptr<const pointcloud::Cloud> cloud_;
   std::shared_ptr<const param::Parameterization> param_;
   FractureOptions options_;
   CrackDomain domain_;
   shell::Quadtree base_tree_;
   std::vector<Crack> cracks_;
+  // What the current discretization's CrackVisibility was made of (the cracks as they were at the last
+  // rebuild: a tip may arrest later without growing), so a restore rebuilds exactly the same model.
+  bool built_ = false;
+  std::vector<Crack> built_cracks_;
+  TransparencyOptions built_transparency_;
+  double built_reach_ = 0;
   std::vector<Site> sites_;
   const void* sites_for_ = nullptr;
   int sites_nodes_ = -1;
@@ -98,7 +119,11 @@ class Fracture {
   std::vector<FractureFrame> frames_;
 };
 
-// Turns fracture on for a shell: makes the Fracture and installs it as the shell's after-step hook.
+// Registers the reader of the CRAK checkpoint section with core/shell (idempotent; enable_fracture and the Lua
+// module call it, so ps.restore of a fractured shell resumes its fracture).
+void register_checkpoint_reader();
+
+// Turns fracture on for a shell: makes the Fracture and installs it as the shell's after-step hook and stage.
 std::shared_ptr<Fracture> enable_fracture(shell::Shell& shell, std::shared_ptr<const pointcloud::Cloud> cloud,
                                           std::shared_ptr<const param::Parameterization> param,
                                           const FractureOptions& options);

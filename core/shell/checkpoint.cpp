@@ -6,12 +6,14 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/param/param_file.h"
+#include "core/shell/checkpoint_bytes.h"
 #include "core/shell/shell.h"
 
 namespace ps::shell {
@@ -24,6 +26,24 @@ constexpr std::uint32_t kKey = checkpoint_tag("KEY "), kOptions = checkpoint_tag
                         kTree = checkpoint_tag("TREE"), kNodes = checkpoint_tag("NODE"),
                         kCalls = checkpoint_tag("CALL"), kState = checkpoint_tag("STAT"),
                         kCloud = checkpoint_tag("CLOU"), kParam = checkpoint_tag("PARM");
+
+constexpr std::uint32_t kBuiltIn[] = {kKey, kOptions, kTree, kNodes, kCalls, kState, kCloud, kParam};
+bool built_in(std::uint32_t tag) { return std::find(std::begin(kBuiltIn), std::end(kBuiltIn), tag) != std::end(kBuiltIn); }
+
+// The stages' section readers (register_stage_reader).
+std::mutex& readers_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<std::uint32_t, StageReader>& readers() {
+  static std::map<std::uint32_t, StageReader> r;
+  return r;
+}
+StageReader reader_for(std::uint32_t tag) {
+  std::lock_guard<std::mutex> lock(readers_mutex());
+  auto it = readers().find(tag);
+  return it == readers().end() ? StageReader() : it->second;
+}
 
 std::string tag_name(std::uint32_t tag) {
   std::string s(4, ' ');
@@ -42,92 +62,10 @@ std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h = 146959810
   return h;
 }
 
-// Little-endian bytes of this machine (the checkpoint is for resuming on the machine and build that wrote it).
-struct Out {
-  std::string b;
-  template <class T>
-  void pod(const T& v) {
-    b.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  void u64(std::uint64_t v) { pod(v); }
-  void i32(int v) { pod(std::int32_t(v)); }
-  void f64(double v) { pod(v); }
-  void vec3(const Vec3& v) { f64(v.x()), f64(v.y()), f64(v.z()); }
-  void str(const std::string& s) {
-    u64(s.size());
-    b += s;
-  }
-  void ints(const std::vector<int>& v) {
-    u64(v.size());
-    for (int x : v) i32(x);
-  }
-  void doubles(const double* p, std::size_t n) {
-    u64(n);
-    b.append(reinterpret_cast<const char*>(p), n * sizeof(double));
-  }
-  void section(std::uint32_t tag, const Out& payload) {
-    pod(tag);
-    u64(payload.b.size());
-    b += payload.b;
-  }
-};
+using Out = CheckpointWriter;
+using In = CheckpointReader;
 
-struct In {
-  const char* p;
-  std::size_t n, at = 0;
-  std::string what;  // names the section in errors, e.g. "restore: run.ckpt section NODE"
-  [[noreturn]] void fail(const std::string& why) const { throw Error(what + " is damaged (" + why + ")"); }
-  template <class T>
-  T pod() {
-    if (n - at < sizeof(T)) fail("it ends early");
-    T v;
-    std::memcpy(&v, p + at, sizeof(T));
-    at += sizeof(T);
-    return v;
-  }
-  std::uint64_t u64() { return pod<std::uint64_t>(); }
-  int i32() { return int(pod<std::int32_t>()); }
-  double f64() { return pod<double>(); }
-  Vec3 vec3() {
-    const double x = f64(), y = f64(), z = f64();
-    return Vec3(x, y, z);
-  }
-  std::uint64_t count(std::size_t element) {
-    const std::uint64_t c = u64();
-    if (element > 0 && c > (n - at) / element) fail("a count larger than the data");
-    return c;
-  }
-  std::string str() {
-    const std::uint64_t c = count(1);
-    std::string s(p + at, std::size_t(c));
-    at += std::size_t(c);
-    return s;
-  }
-  std::vector<int> ints() {
-    std::vector<int> v(std::size_t(count(4)));
-    for (int& x : v) x = i32();
-    return v;
-  }
-  Eigen::VectorXd doubles() {
-    Eigen::VectorXd v(Eigen::Index(count(8)));
-    if (v.size() > 0) std::memcpy(v.data(), p + at, std::size_t(v.size()) * sizeof(double));
-    at += std::size_t(v.size()) * sizeof(double);
-    return v;
-  }
-  std::vector<double> double_list() {
-    const Eigen::VectorXd v = doubles();
-    return std::vector<double>(v.data(), v.data() + v.size());
-  }
-  void done() const {
-    if (at != n) fail("unexpected data at the end of the section");
-  }
-};
-
-int checked_enum(In& in, int lo, int hi, const char* name) {
-  const int v = in.i32();
-  if (v < lo || v > hi) in.fail(std::string("invalid ") + name + " " + std::to_string(v));
-  return v;
-}
+int checked_enum(In& in, int lo, int hi, const char* name) { return in.checked(lo, hi, name); }
 
 void write_options(Out& o, const ShellOptions& s) {
   o.f64(s.material.E), o.f64(s.material.nu), o.f64(s.material.thickness), o.f64(s.material.density);
@@ -199,6 +137,13 @@ void replay(Shell& s, const SetupCall& c) {
 
 }  // namespace
 
+void register_stage_reader(std::uint32_t tag, StageReader reader) {
+  require(!built_in(tag), "checkpoint: a stage cannot use the shell's own section tag " + tag_name(tag));
+  require(bool(reader), "checkpoint: register_stage_reader needs a reader");
+  std::lock_guard<std::mutex> lock(readers_mutex());
+  readers()[tag] = std::move(reader);
+}
+
 std::uint64_t parameterization_key(const param::Parameterization& p) {
   std::uint64_t h = fnv1a(reinterpret_cast<const char*>(p.theta.data()), p.theta.size() * sizeof(Vec2));
   h = fnv1a(reinterpret_cast<const char*>(p.patch.data()), p.patch.size() * sizeof(int), h);
@@ -264,6 +209,14 @@ void save_checkpoint(const std::string& path, const Shell& shell) {
     o.f64(shell.last_dt()), o.i32(int(shell.last_integrator()));
     write_vector(o, s.u), write_vector(o, s.v), write_vector(o, s.a);
     body.section(kState, o);
+  }
+  if (const std::shared_ptr<const ShellStage> stage = shell.stage()) {
+    // A later stage's state (fracture's cracks): restore_shell hands it to the stage's reader.
+    const std::uint32_t tag = stage->section_tag();
+    require(!built_in(tag), "checkpoint: a stage uses the shell's own section tag " + tag_name(tag));
+    Out o;
+    o.b = stage->checkpoint_bytes();
+    body.section(tag, o);
   }
   if (shell.source_cloud() && shell.source_param()) {
     // Optional: the cloud (positions and unit normals, exact doubles) and the parameterization (param_file's
@@ -336,10 +289,13 @@ class Checkpoint {
     while (body.at < body.n) {
       const auto tag = body.pod<std::uint32_t>();
       const std::uint64_t len = body.count(1);
-      const std::uint32_t known[] = {kKey, kOptions, kTree, kNodes, kCalls, kState, kCloud, kParam};
-      if (std::find(std::begin(known), std::end(known), tag) == std::end(known))
+      if (!built_in(tag) && !reader_for(tag)) {
+        if (tag == kCrackSection)
+          throw Error(where + " holds the cracks of a fractured shell (section CRAK), and this program has no " +
+                      "fracture stage to restore them (build with the fracture stage)");
         throw Error(where + " holds a section '" + tag_name(tag) + "' this build does not know (written by a newer " +
-                    "pointshell, or with fracture state this build cannot restore)");
+                    "pointshell)");
+      }
       if (!sections.emplace(tag, In{body.p + body.at, std::size_t(len), 0, where + " section " + tag_name(tag)}).second)
         throw Error(where + " is damaged (section '" + tag_name(tag) + "' appears twice)");
       body.at += std::size_t(len);
@@ -349,6 +305,13 @@ class Checkpoint {
   Checkpoint& operator=(const Checkpoint&) = delete;
 
   bool has(std::uint32_t tag) const { return sections.count(tag) > 0; }
+  // The sections of later stages (not the shell's own), in tag order.
+  std::vector<std::uint32_t> stage_tags() const {
+    std::vector<std::uint32_t> t;
+    for (const auto& [tag, in] : sections)
+      if (!built_in(tag)) t.push_back(tag);
+    return t;
+  }
   In& section(std::uint32_t tag) {
     auto it = sections.find(tag);
     if (it == sections.end()) throw Error(where + " is damaged (no section '" + tag_name(tag) + "')");
@@ -362,8 +325,10 @@ class Checkpoint {
   std::map<std::uint32_t, In> sections;
 };
 
-std::unique_ptr<Shell> restore_shell(Checkpoint& ck, const pointcloud::Cloud& cloud,
-                                     const param::Parameterization& param) {
+std::unique_ptr<Shell> restore_shell(Checkpoint& ck, std::shared_ptr<const pointcloud::Cloud> cloud_ptr,
+                                     std::shared_ptr<const param::Parameterization> param_ptr) {
+  const pointcloud::Cloud& cloud = *cloud_ptr;
+  const param::Parameterization& param = *param_ptr;
   const std::string& where = ck.where;
   auto section = [&](std::uint32_t tag) -> In& { return ck.section(tag); };
 
@@ -380,8 +345,25 @@ std::unique_ptr<Shell> restore_shell(Checkpoint& ck, const pointcloud::Cloud& cl
                   "built on, e.g. saved with p:save and loaded with ps.load_param)");
 
   In& opts = section(kOptions);
-  const ShellOptions options = read_options(opts);
+  ShellOptions options = read_options(opts);
   opts.done();
+
+  // Later stages (fracture): their readers give the visibility the model was last rebuilt with, before the
+  // rebuild below (the stored nodes were placed and moved with it), and attach the stage afterwards.
+  std::vector<std::function<void(Shell&)>> attach;
+  for (const std::uint32_t tag : ck.stage_tags()) {
+    In& in = section(tag);
+    const std::string bytes(in.p, in.n);
+    const StageReader reader = reader_for(tag);
+    if (!reader) throw Error(where + ": no reader for its section '" + tag_name(tag) + "'");
+    StageRestore r = reader(StageSource{bytes, in.what, cloud_ptr, param_ptr, options});
+    if (r.visibility) {
+      if (options.discretization.visibility)
+        throw Error(where + ": two stage sections both change the shape functions");
+      options.discretization.visibility = std::move(r.visibility);
+    }
+    if (r.attach) attach.push_back(std::move(r.attach));
+  }
 
   // The tree: built for the stored spacing, then refined to the stored leaves.
   In& tree_in = section(kTree);
@@ -455,6 +437,7 @@ std::unique_ptr<Shell> restore_shell(Checkpoint& ck, const pointcloud::Cloud& cl
   state.a = st.doubles();
   st.done();
   shell->restore_state(state, last_dt, integrator, std::move(pending));
+  for (const auto& a : attach) a(*shell);
   return shell;
 }
 
@@ -469,7 +452,9 @@ std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcl
                                           const param::Parameterization& param) {
   log::ScopedTimer timer("shell: restore " + path, log::Level::normal);
   Checkpoint ck(path);
-  auto shell = restore_shell(ck, cloud, param);
+  // A stage keeps the cloud and parameterization: shared pointers that do not own them (they outlive the shell).
+  auto shell = restore_shell(ck, std::shared_ptr<const pointcloud::Cloud>(std::shared_ptr<const pointcloud::Cloud>(), &cloud),
+                             std::shared_ptr<const param::Parameterization>(std::shared_ptr<const param::Parameterization>(), &param));
   report(timer, *shell);
   return shell;
 }
@@ -507,7 +492,7 @@ Restored restore_checkpoint(const std::string& path) {
   } catch (const Error& e) {
     throw Error(ck.where + ": its parameterization cannot be read back: " + e.what());
   }
-  r.shell = restore_shell(ck, *r.cloud, *r.param);
+  r.shell = restore_shell(ck, r.cloud, r.param);
   r.shell->set_source(r.cloud, r.param);
   report(timer, *r.shell);
   return r;

@@ -25,10 +25,11 @@
 //
 // File: "pointshell-checkpoint\n", u32 version, u64 body size, the body, u64 FNV-1a hash of the body, the
 // magic again. The body is a sequence of sections (u32 tag, u64 length, payload); a reader refuses an
-// unknown tag (written by a newer build) and a missing required one. Later stages add sections: fracture's
-// cracks go into a section of their own (tag kCrackSection, see /work/notes/shell-interface.md).
+// unknown tag (written by a newer build) and a missing required one. Later stages add sections of their own
+// through a ShellStage (below): fracture's cracks are section kCrackSection (core/fracture/fracture_checkpoint.cpp).
 // Written atomically (ps::write_atomically): a failed write never leaves a half-written file.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -38,6 +39,8 @@
 namespace ps::shell {
 
 class Shell;
+class Visibility;
+struct ShellOptions;
 
 constexpr std::uint32_t kCheckpointVersion = 1;
 // Section tags (four ASCII characters, little-endian).
@@ -45,7 +48,36 @@ constexpr std::uint32_t checkpoint_tag(const char (&s)[5]) {
   return std::uint32_t(std::uint8_t(s[0])) | std::uint32_t(std::uint8_t(s[1])) << 8 |
          std::uint32_t(std::uint8_t(s[2])) << 16 | std::uint32_t(std::uint8_t(s[3])) << 24;
 }
-constexpr std::uint32_t kCrackSection = checkpoint_tag("CRAK");  // reserved for core/fracture
+constexpr std::uint32_t kCrackSection = checkpoint_tag("CRAK");  // core/fracture: cracks, inserted nodes
+
+// === A later stage's state in checkpoints
+// A stage that changes the model during a run (core/fracture: cracks, inserted nodes, the transparency of the
+// shape functions) attaches a ShellStage to the shell (Shell::set_stage). save_checkpoint writes its bytes as a
+// section with its tag; a restore hands that section to the reader registered for the tag, which returns the
+// Visibility the discretization is rebuilt with (so that the rebuilt nodes are the stored ones) and a function
+// that attaches the stage (its state and after-step hook) to the restored shell once its state is back. A file
+// with a stage section and no reader registered for it is refused with an error naming the section.
+class ShellStage {
+ public:
+  virtual ~ShellStage() = default;
+  virtual std::uint32_t section_tag() const = 0;
+  virtual std::string checkpoint_bytes() const = 0;
+};
+struct StageSource {
+  const std::string& bytes;     // the section's payload
+  const std::string& where;     // "restore: <path> section <tag>", for errors
+  std::shared_ptr<const pointcloud::Cloud> cloud;
+  std::shared_ptr<const param::Parameterization> param;
+  const ShellOptions& options;  // as stored (OPTS)
+};
+struct StageRestore {
+  std::shared_ptr<const Visibility> visibility;   // null: the model was not changed by the stage yet
+  std::function<void(Shell&)> attach;
+};
+using StageReader = std::function<StageRestore(const StageSource&)>;
+// Registers (or replaces) the reader of a section tag; thread-safe. core/fracture registers kCrackSection
+// (fracture::register_checkpoint_reader, called by enable_fracture and the Lua module).
+void register_stage_reader(std::uint32_t tag, StageReader reader);
 
 // A hash of θ and the patch of every point (and the patch count): tells parameterizations of one cloud apart.
 std::uint64_t parameterization_key(const param::Parameterization& param);
@@ -55,7 +87,8 @@ void save_checkpoint(const std::string& path, const Shell& shell);
 
 // Rebuilds the shell a checkpoint was taken of, on the cloud and parameterization it belongs to. Throws
 // ps::Error when the file is missing, not a checkpoint, of another version, truncated, damaged (hash), made for
-// another cloud or parameterization, or when the rebuilt nodes differ from the stored ones.
+// another cloud or parameterization, or when the rebuilt nodes differ from the stored ones. A restored stage
+// (fracture) keeps pointers to `cloud` and `param`: they must outlive the shell then.
 std::unique_ptr<Shell> restore_checkpoint(const std::string& path, const pointcloud::Cloud& cloud,
                                           const param::Parameterization& param);
 

@@ -418,6 +418,10 @@ void Shell::rebuild(Discretization discretization, Eigen::VectorXd u, Eigen::Vec
   require(discretization.cloud_points.size() == points_.size(), "shell: rebuild with a discretization of another cloud");
   require(u.size() == 3 * discretization.node_count() && v.size() == u.size(),
           "shell: rebuild needs 3 displacement and 3 velocity values per new node");
+  // The moments' unwrapping branches belong to their (cloud) points, not to the nodes: they carry over, or a
+  // roll-up past ±π would snap back by 2π at a crack's rebuild.
+  std::vector<std::vector<double>> branches;
+  for (std::size_t k = 0; k < loads_.moment_count(); ++k) branches.push_back(loads_.moment_branches(k));
   disc_ = std::move(discretization);
   assembler_.reset();
   constraints_ = Constraints();
@@ -431,6 +435,7 @@ void Shell::rebuild(Discretization discretization, Eigen::VectorXd u, Eigen::Vec
     throw;
   }
   replaying_ = false;
+  for (std::size_t k = 0; k < branches.size() && k < loads_.moment_count(); ++k) loads_.set_moment_branches(k, branches[k]);
   state_.u = std::move(u);
   state_.v = std::move(v);
   state_.a = Eigen::VectorXd();

@@ -25,6 +25,8 @@
 
 namespace ps::shell {
 
+class ShellStage;  // checkpoint.h
+
 struct ShellOptions {
   Material material;                        // E, nu, thickness, density
   DiscretizationOptions discretization;     // nodes, spacing, basis, eta, quadrature
@@ -164,6 +166,10 @@ class Shell {
   // === Extension points for later stages (fracture, paper §4.3)
   // Called after every step (step() and run()); it may rebuild the model.
   void set_after_step(std::function<void(Shell&)> hook) { after_step_ = std::move(hook); }
+  // The stage's state that checkpoints store as a section of its own (checkpoint.h ShellStage: fracture's
+  // cracks); a restore attaches it again.
+  void set_stage(std::shared_ptr<ShellStage> stage) { stage_ = std::move(stage); }
+  std::shared_ptr<ShellStage> stage() const { return stage_; }
   // Replaces the discretization during a run (node insertion near cracks, Fig. 9b): every condition and
   // load given so far is applied again from its point selection on the new nodes, the assembler and
   // solvers are rebuilt on next use, and the nodal state becomes (u, v) (3 per new node).
@@ -215,6 +221,7 @@ class Shell {
   std::vector<std::function<void(Shell&)>> history_;
   bool replaying_ = false;
   std::function<void(Shell&)> after_step_;
+  std::shared_ptr<ShellStage> stage_;
   Discretization disc_;
   Points points_;
   std::vector<Vec2> point_theta_;

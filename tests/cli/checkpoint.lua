@@ -76,10 +76,56 @@ elseif case == "not_checkpoint" then
   f:close()
   ps.restore("ckpt/text.ckpt", p)
 elseif case == "fractured" then
-  -- Cracks are not stored yet: a checkpoint of a shell with fracture on is refused, not written half-useful.
-  local s = model()
-  s:fracture{threshold = 1e12}
-  s:checkpoint("ckpt/fractured.ckpt")
+  -- A cracked shell's checkpoint (section CRAK): ps.restore(path) brings back the cracks, the inserted nodes
+  -- and the fracture updates, and the resumed run equals the straight run bit for bit (the notch grows on both
+  -- sides of the checkpoint).
+  local pc = ps.shapes.plate{width = 1, height = 1, n = 2500, seed = 3}
+  local pp = ps.parameterize(pc)
+  local bottom, above = pc:nearest{0, -0.5, 0}, pc:nearest{0, -0.35, 0}
+  local u0, v0, patch = pp:theta(bottom)
+  local u1, v1 = pp:theta(above)
+  local function torn()
+    local s = ps.shell(pp, {E = 1e7, nu = 0.3, thickness = 0.01, density = 1000, nodes = 300, basis = "quadratic",
+                            nonlinear = false, damping = {mass = 20}})
+    s:fix(pc:select(function(x) return math.abs(math.abs(x) - 0.5) < 1e-9 end), "z")
+    s:fix({pc:nearest{-0.5, 0, 0}}, "xy")
+    s:fix({pc:nearest{0.5, 0, 0}}, "y")
+    s:force(pc:select(function(x) return x < -0.5 + 1e-9 end), {-100, 0, 0})
+    s:force(pc:select(function(x) return x > 0.5 - 1e-9 end), {100, 0, 0})
+    s:fracture{threshold = 1.2e4, cracks = {{patch = patch, points = {{u0, v0}, {u1, v1}}}}}
+    return s
+  end
+  local a, b = torn(), torn()
+  a:run{dt = 0.002, steps = 8}
+  b:run{dt = 0.002, steps = 4}
+  b:checkpoint("ckpt/fractured.ckpt")
+  local r = ps.restore("ckpt/fractured.ckpt")
+  local function points(s)
+    local n = 0
+    for _, piece in ipairs(s:cracks()) do n = n + #piece.points end
+    return n
+  end
+  assert(points(r) == points(b) and #r:fracture_frames() == #b:fracture_frames() and r:info().nodes == b:info().nodes,
+         "the restored shell lost its cracks or inserted nodes")
+  local at_checkpoint = points(b)
+  r:run{dt = 0.002, steps = 4}
+  local ca, cr = a:cracks(), r:cracks()
+  assert(#ca == #cr and points(a) > at_checkpoint, "the cracks differ, or did not grow after the checkpoint")
+  for k = 1, #ca do
+    assert(#ca[k].points == #cr[k].points and ca[k].back == cr[k].back, "crack piece " .. k .. " differs")
+    for i = 1, #ca[k].points do
+      assert(ca[k].points[i][1] == cr[k].points[i][1] and ca[k].points[i][2] == cr[k].points[i][2],
+             "crack point " .. i .. " differs")
+    end
+  end
+  assert(r:info().nodes == a:info().nodes and #r:fracture_frames() == #a:fracture_frames())
+  for _, i in ipairs({pc:nearest{0.02, 0, 0}, pc:nearest{-0.02, 0, 0}, pc:nearest{0.5, 0.5, 0}}) do
+    local x, y = a:displacement(i), r:displacement(i)
+    assert(x[1] == y[1] and x[2] == y[2] and x[3] == y[3],
+           string.format("point %d: resumed %.17g, straight %.17g", i, y[1], x[1]))
+  end
+  print(string.format("fractured shell resumed exactly: %d crack points (%d at the checkpoint), %d nodes",
+                      points(r), at_checkpoint, r:info().nodes))
 elseif case == "bad_refine" then
   ps.shell(p, {nodes = 100, refine = {{point = tip, levels = 3}, {levels = 2}}})
 else

@@ -250,19 +250,23 @@ TEST(Fracture, NotchGrowsPerpendicularToTheLoadAndArrestsAtTheBoundary) {
   FractureOptions o;
   o.threshold = 1.2 * sigma;   // the plate holds; the notch tip's concentration does not
   o.refine = 1;
-  // One crack: under a fixed force the ligament's net stress soon exceeds the threshold everywhere, and the
-  // max-stress rule would rightly start more cracks there (the scenario 401 shows them).
-  o.max_cracks = 1;
+  // Any number of cracks (max_cracks = 64): under the fixed force the ligament's net stress passes the threshold
+  // as the tear runs, but those sites are the tip's process zone (connected to it through over-stressed sites):
+  // no crack starts there (before that rule, cracks started all over the ligament).
   auto f = enable_fracture(*s, p.cloud, p.param, o);
   f->add_crack(*s, 0, {Vec2(0, -0.5), Vec2(0, -0.35)});
   ASSERT_EQ(f->cracks()[0].front, TipState::boundary);
-  int updates = 0;
+  int updates = 0, zone_sites = 0;
   for (; updates < 30 && f->cracks()[0].back == TipState::active; ++updates) {
     s->solve_static({});
     const FractureFrame fr = f->update(*s);
     EXPECT_EQ(fr.initiated, 0) << "update " << updates;
+    zone_sites = std::max(zone_sites, fr.in_process_zones);
     if (fr.grown == 0) break;
   }
+  std::printf("at most %d sites above the threshold in the tip's process zone\n", zone_sites);
+  EXPECT_GT(zone_sites, 5);   // the ligament was over-stressed: the rule is what kept it to one crack
+  EXPECT_EQ(f->cracks().size(), 1u);
   for (const Crack& k : f->cracks())
     std::printf("crack %s: (%.3f, %.3f) .. (%.3f, %.3f) %s\n", k.secondary ? "secondary" : "primary", k.pieces[0].points.front().x(),
                 k.pieces[0].points.front().y(), k.back_point().x(), k.back_point().y(), to_string(k.back).c_str());
@@ -324,4 +328,44 @@ TEST(Fracture, BadOptionsAreErrors) {
   EXPECT_THROW(f->add_crack(*s, 1, {Vec2(0, 0), Vec2(0, 0.1)}), Error);   // no patch 1
   EXPECT_THROW(f->add_crack(*s, 0, {Vec2(0, 0)}), Error);
   EXPECT_THROW(f->add_crack(*s, 0, {Vec2(0, 0), Vec2(0, 0.9)}), Error);   // outside the plate
+}
+
+// Two notches at x = ±0.25 from the bottom edge under the fixed force of the notch test (any number of
+// cracks): the problem is symmetric about x = 0, so two mirror-image cracks grow, starting across the load; the
+// over-stressed ligament around and between them (its net-section bending reads 1.24 σc between the tips) is
+// their process zone, not new cracks. Six updates take both tips past the plate's middle.
+TEST(Fracture, TwoNotchesUnderAFixedForceGrowTwoMirrorCracks) {
+  const Plate p = make_plate(2500);
+  const double sigma = 1e4;
+  auto s = pulled_both_ways(p, sigma);
+  FractureOptions o;
+  o.threshold = 1.2 * sigma;
+  o.refine = 1;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  f->add_crack(*s, 0, {Vec2(-0.25, -0.5), Vec2(-0.25, -0.35)});
+  f->add_crack(*s, 0, {Vec2(0.25, -0.5), Vec2(0.25, -0.35)});
+  int zone_sites = 0;
+  for (int update = 0; update < 6; ++update) {
+    s->solve_static({});
+    const FractureFrame fr = f->update(*s);
+    EXPECT_EQ(fr.initiated, 0) << "update " << update;
+    EXPECT_EQ(fr.grown, 2) << "update " << update;
+    zone_sites = std::max(zone_sites, fr.in_process_zones);
+    ASSERT_EQ(f->cracks().size(), 2u);
+    const Vec2 a = f->cracks()[0].back_point(), b = f->cracks()[1].back_point();
+    std::printf("update %d: tips (%.3f, %.3f) (%.3f, %.3f), %d over-stressed sites in process zones\n", update, a.x(),
+                a.y(), b.x(), b.y(), fr.in_process_zones);
+    // Mirror images (the cloud and so the nodes near the tips are not exactly symmetric).
+    EXPECT_LT(std::abs(a.x() + b.x()), 0.08) << "update " << update;
+    EXPECT_LT(std::abs(a.y() - b.y()), 0.03) << "update " << update;
+  }
+  EXPECT_GT(zone_sites, 50);
+  for (const Crack& k : f->cracks()) {
+    EXPECT_EQ(k.back, TipState::active);
+    EXPECT_GT(k.length(), 0.15 + 0.25);
+    // They start across the load (the principal direction at the notch tips is along x): the first two updates.
+    const auto& q = k.pieces[0].points;   // notch, notch tip, after update 0, after update 1, ...
+    ASSERT_GT(q.size(), 3u);
+    EXPECT_LT(angle_from_y_deg(q[3] - q[1]), 8.0);
+  }
 }
