@@ -1,8 +1,10 @@
 #include "core/pointcloud/selection.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "core/common/error.h"
+#include "core/common/log.h"
 #include "core/pointcloud/cloud.h"
 #include "core/pointcloud/sampling.h"
 
@@ -43,6 +45,13 @@ Cloud Cloud::resample(double spacing) const {
   // A Poisson-disk subset with minimum distance r has a mean nearest-neighbour distance of about 1.2 r
   // (measured on generated shapes: tests/pointcloud/test_resample.cpp), so r = spacing / 1.2.
   std::vector<int> keep = poisson_disk_subset(positions_, spacing / kPoissonSpacingRatio, 1);
+  // A subset cannot be denser than the cloud: say so rather than return it unchanged without a word.
+  if (keep.size() == size()) {
+    char line[160];
+    std::snprintf(line, sizeof line, "resample: spacing %g is below the cloud's own (%g): all %zu points kept "
+                  "(resampling only thins a cloud)", spacing, this->spacing(), size());
+    log::warn(line);
+  }
   return subset(keep);
 }
 

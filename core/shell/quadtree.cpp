@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <string>
@@ -184,15 +185,28 @@ Quadtree Quadtree::build(const param::Parameterization& param, const QuadtreeOpt
   require(options.max_level >= 0 && options.max_level <= 24, "shell: max_level must be in 0..24");
   const std::vector<LambdaField> fields = lambda_fields(param);
   const std::vector<SeamMap> maps = seam_maps(param);
+  double area = 0;
+  for (const LambdaField& f : fields) area += f.area();
+  // Every node needs cloud points in its support (the reference surface is fitted to them, §4.1): more nodes
+  // than points cannot be fitted, and a huge request would only run out of memory.
+  const double points = double(param.theta.size());
+  const auto too_many = [&](const std::string& asked) {
+    return "shell: " + asked + " more than the cloud's " + std::to_string(param.theta.size()) +
+           " points; every node needs points in its support: ask for at most that many nodes, or sample the "
+           "surface more densely";
+  };
   if (options.spacing > 0) {
     require(std::isfinite(options.spacing), "shell: spacing must be finite");
+    const double nodes = area / (options.spacing * options.spacing);
+    char asked[96];
+    std::snprintf(asked, sizeof asked, "spacing = %g gives about %.3g nodes,", options.spacing, nodes);
+    require(nodes <= points, too_many(asked));
     return QuadtreeBuilder::for_spacing(param, fields, maps, options.spacing, options);
   }
   require(options.target_nodes >= 1, "shell: nodes must be at least 1 (got " +
                                          std::to_string(options.target_nodes) + ")");
+  require(options.target_nodes <= points, too_many("nodes = " + std::to_string(options.target_nodes) + " is"));
   // Search h so the leaf count comes closest to the target: the count falls as h grows (in steps).
-  double area = 0;
-  for (const LambdaField& f : fields) area += f.area();
   const double h0 = std::sqrt(area / options.target_nodes);
   double lo = std::log(h0 / 16), hi = std::log(h0 * 16);
   Quadtree best;
