@@ -384,6 +384,20 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       ++c[j];
     }
   }
+  // A piece that ends at a whole rim (one-signed ∂θ2/∂ν) is the rim's own cylinder: its level circles are
+  // homologous to the rim, whose period is exact — the cut crossings of a walk around the rim times the
+  // cuts' periods (θ1 is single valued on the cut surface). Measured on a unit sphere with 3 holes (6,000
+  // points): the estimate from the 12 closing pairs of the cylinder at rim 0 was 1.495, its period 1.581,
+  // and another rim's, 1.568, lay within 1 % of it: no snapping tolerance tells them apart.
+  std::vector<double> rim_period(np_, 0);
+  for (std::size_t l = 0; l < form.loops.size(); ++l) {
+    const std::vector<int>& loop = form.loops[l];
+    if (loop.empty() || !on_rim(std::size_t(loop.front()))) continue;
+    Eigen::VectorXi N = Eigen::VectorXi::Zero(nc);
+    for (std::size_t a = 0; a < loop.size(); ++a) N += jumps(loop[a], loop[(a + 1) % loop.size()]);
+    const double P = std::abs(N.cast<double>().dot(P1));
+    if (P > 0) rim_period[std::size_t(label[std::size_t(loop.front())])] = P;
+  }
   std::vector<double> period(np_, 0);
   for (int k = 0; k < pieces; ++k) {
     const Vec3& at = x[std::size_t(root[std::size_t(k)])];
@@ -407,7 +421,14 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       const double v = std::abs(c.cast<double>().dot(P1));
       if (std::abs(v - est) < best) best = std::abs(v - est), P = v;
     }
-    if (P == est) log::detail("patches: cylinder period " + std::to_string(est) + " matches no combination of the periods");
+    if (P == est) {
+      std::string known;
+      for (int c = 0; c < nc; ++c) known += " " + std::to_string(P1[c]);
+      log::detail("patches: cylinder period " + std::to_string(est) + " (" + std::to_string(m.size()) +
+                  " closing pairs) matches no combination of the periods" + known);
+    }
+    if (rim_period[std::size_t(k)] > 0 && std::abs(rim_period[std::size_t(k)] - est) < 0.2 * est)
+      P = rim_period[std::size_t(k)];
     period[std::size_t(k)] = P;
   }
   std::vector<double> start(np_);
@@ -520,9 +541,17 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       std::vector<double> t1;
       double first, last;
     };
+    // A free interval (its middle) between two crossings keeps them apart: they are not one run, nor folded
+    // or merged across it.
+    auto free_between = [&](double a, double b) {
+      for (const auto& f : free_top)
+        if (0.5 * (f.first + f.second) > a && 0.5 * (f.first + f.second) < b) return true;
+      return false;
+    };
     std::vector<Run> runs;
     for (const Crossing& c : cr) {
-      if (runs.empty() || runs.back().to != c.to || std::abs(c.t1 - runs.back().t1.back()) > tol)
+      if (runs.empty() || runs.back().to != c.to || std::abs(c.t1 - runs.back().t1.back()) > tol ||
+          free_between(runs.back().last, c.along))
         runs.push_back({c.to, {}, c.along, c.along});
       runs.back().t1.push_back(c.t1);
       runs.back().last = c.along;
@@ -537,12 +566,6 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
     };
     runs.erase(std::remove_if(runs.begin(), runs.end(), [&](const Run& r) { return r.t1.size() < 3 || inside_free(r); }),
                runs.end());
-    // A free interval between two runs keeps them apart (they are not folded or merged across it).
-    auto free_between = [&](double a, double b) {
-      for (const auto& f : free_top)
-        if (f.first >= a - tol && f.second <= b + tol && f.second - f.first > 0) return true;
-      return false;
-    };
     // A short run between two runs of the same neighbour and translation is the two alternating where
     // the pairs straddle a zero's image (measured: 0.2 spacing long): fold it into them.
     for (bool changed = true; changed;) {
@@ -601,6 +624,26 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
                   std::to_string(s.from) + " .. " + std::to_string(s.to) + " (crossings " +
                   std::to_string(merged[r].first) + " .. " + std::to_string(merged[r].last) + "), translation " +
                   std::to_string(s.translation.x()) + " of period " + std::to_string(period[std::size_t(A)]));
+      // The first and last intervals run to the ends of the side; their image may then pass the end of the
+      // other side by the translation's offset (a side glued across its own slice, the torus with holes:
+      // measured 0.8 spacing). That part continues through the other piece's slice: a seam of its own,
+      // translated by that piece's period.
+      const double lo_b = start[std::size_t(s.patch_b)], P_b = period[std::size_t(s.patch_b)];
+      const double cut_lo = lo_b - s.translation.x(), cut_hi = lo_b + P_b - s.translation.x();
+      if (s.from < cut_lo && s.to > cut_lo) {
+        Seam wrapped = s;
+        wrapped.to = cut_lo;
+        wrapped.translation.x() += P_b;
+        seams.push_back(wrapped);
+        s.from = cut_lo;
+      }
+      if (s.to > cut_hi && s.from < cut_hi) {
+        Seam wrapped = s;
+        wrapped.from = cut_hi;
+        wrapped.translation.x() -= P_b;
+        seams.push_back(wrapped);
+        s.to = cut_hi;
+      }
       seams.push_back(s);
     }
   }

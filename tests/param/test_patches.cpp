@@ -52,6 +52,13 @@ SideReport sides(const pointcloud::Cloud& c, const param::Parameterization& p, c
       Vec2 d = p.theta[std::size_t(b)] - p.theta[a] - inc;
       const double P = p.patches[std::size_t(p.patch[a])].domain.sizes().x();
       d.x() -= P * std::round(d.x() / P);
+      // Across the patch's own level seam (a torus with one hole is one cylinder glued top to bottom) θ2
+      // jumps by the height: a seam pair (seam_continuity's), not a jump inside the patch.
+      const double H = p.patches[std::size_t(p.patch[a])].domain.sizes().y();
+      if (std::abs(d.y()) > 0.5 * H) {
+        --r.pairs;
+        continue;
+      }
       if (d.norm() > 3 * c.spacing()) ++r.jumps;
     }
     if (same == 0) ++r.isolated;
@@ -86,7 +93,8 @@ SeamReport seam_continuity(const pointcloud::Cloud& c, const param::Parameteriza
       // Same patch and not across its slice (θ1 jumps by the period there): an interior pair, the business of
       // the jump count in sides(), not of the seams.
       const double P = p.patches[std::size_t(p.patch[a])].domain.sizes().x();
-      if (p.patch[a] == p.patch[std::size_t(b)] && std::abs(direct.x()) < 0.5 * P) continue;
+      const double H = p.patches[std::size_t(p.patch[a])].domain.sizes().y();
+      if (p.patch[a] == p.patch[std::size_t(b)] && std::abs(direct.x()) < 0.5 * P && std::abs(direct.y()) < 0.5 * H) continue;
       ++r.checked;
       double best = std::numeric_limits<double>::infinity();
       for (const auto& s : p.seams)
@@ -266,3 +274,137 @@ TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
   }
 }
 
+
+// === Genus >= 1 with boundaries (param-rims, session 4): the rims carry zeros of every closed form (with
+// one boundary its flux through the rim is 0, so ∂θ2/∂ν changes sign along it). A rim is then part of the
+// critical level θ2 = 0: the cylinder sides there are partly free (the rim) and partly glued (the level
+// curves leaving the rim at its zeros).
+namespace {
+
+struct RimSides {
+  int rim_points_inside_glued = 0;  // rim points on a side more than 3 spacings inside a glued interval
+  double uncovered = 0;             // longest stretch of a level side neither glued nor next to a rim point
+  double overlap = 0;               // largest overlap of two glued intervals on one side
+  double outside = 0;               // how far a glued interval (or its image) leaves its side
+};
+
+// Each level side (top and bottom of every rectangle) is the union of its glued intervals (the seams from its
+// top, the seams' images on its bottom) and its free intervals (the rim points on it), without overlap.
+RimSides rim_sides(const pointcloud::Cloud& c, const param::Parameterization& p) {
+  RimSides r;
+  const double h = c.spacing();
+  for (std::size_t k = 0; k < p.patches.size(); ++k) {
+    const auto& d = p.patches[k].domain;
+    for (int side = 2; side <= 3; ++side) {
+      std::vector<std::pair<double, double>> glued;
+      for (const auto& s : p.seams) {
+        if (side == 3 && s.side_a == 3 && s.patch_a == int(k)) glued.push_back({s.from, s.to});
+        if (side == 2 && s.side_b == 2 && s.patch_b == int(k))
+          glued.push_back({s.from + s.translation.x(), s.to + s.translation.x()});
+      }
+      std::sort(glued.begin(), glued.end());
+      for (std::size_t a = 0; a < glued.size(); ++a) {
+        r.outside = std::max({r.outside, d.min().x() - glued[a].first, glued[a].second - d.max().x()});
+        if (a) r.overlap = std::max(r.overlap, glued[a - 1].second - glued[a].first);
+      }
+      const double level = side == 3 ? d.max().y() : d.min().y();
+      std::vector<double> rims;
+      for (const auto& loop : c.boundaries().loops)
+        for (int i : loop)
+          if (p.patch[std::size_t(i)] == int(k) && std::abs(p.theta[std::size_t(i)].y() - level) < 1e-9 * (1 + std::abs(level)))
+            rims.push_back(p.theta[std::size_t(i)].x());
+      for (double t : rims)
+        for (const auto& g : glued)
+          if (t > g.first + 3 * h && t < g.second - 3 * h) ++r.rim_points_inside_glued;
+      // Walk the side in steps of a quarter spacing (θ is scaled to mean λ = 1: model units).
+      double run = 0;
+      for (double t = d.min().x(); t <= d.max().x(); t += 0.25 * h) {
+        bool covered = false;
+        for (const auto& g : glued) covered |= t >= g.first && t <= g.second;
+        for (double q : rims) covered |= std::abs(q - t) < 3 * h;
+        run = covered ? 0 : run + 0.25 * h;
+        r.uncovered = std::max(r.uncovered, run);
+      }
+    }
+  }
+  return r;
+}
+
+struct RimCase {
+  int genus, boundaries, zeros_inside, zeros_on_rims, patches;
+};
+
+void expect_rim_cylinders(const pointcloud::Cloud& c, const param::Parameterization& p, const RimCase& e) {
+  EXPECT_EQ(p.genus, e.genus);
+  EXPECT_EQ(p.boundaries, e.boundaries);
+  EXPECT_EQ(p.forms, 2 * e.genus + e.boundaries - 1);
+  std::vector<char> on_rim(c.size(), 0);
+  for (const auto& loop : c.boundaries().loops)
+    for (int i : loop) on_rim[std::size_t(i)] = 1;
+  int inside = 0, rim = 0;
+  for (int z : p.zeros) (on_rim[std::size_t(z)] ? rim : inside) += 1;
+  EXPECT_EQ(inside, e.zeros_inside);
+  EXPECT_EQ(rim, e.zeros_on_rims);
+  EXPECT_EQ(2 * inside + rim, 2 * (2 * e.genus - 2 + e.boundaries));  // Poincaré–Hopf on the doubled surface
+  ASSERT_EQ(int(p.patches.size()), e.patches);
+  expect_patches_partition(c, p);
+  EXPECT_EQ(worst_overlap(p), 0.0);
+  const RimSides rs = rim_sides(c, p);
+  const double h = c.spacing();
+  std::printf("rim sides: %d rim points inside glued intervals, uncovered %.3g h, overlap %.3g h, outside %.3g h\n",
+              rs.rim_points_inside_glued, rs.uncovered / h, rs.overlap / h, rs.outside / h);
+  EXPECT_EQ(rs.rim_points_inside_glued, 0);
+  EXPECT_LT(rs.uncovered, 2 * h);
+  EXPECT_LT(rs.overlap, 1e-9);
+  // The first and last interval of a side run to its ends; where the side is glued across its own slice the
+  // image overshoots the other side's end by the small translation (measured 0.02 spacing).
+  EXPECT_LT(rs.outside, 0.5 * h);
+  // θ through the seams: pairs within 3 spacings of a zero (inside or on a rim) are left out.
+  std::vector<char> skip(c.size(), 0);
+  for (int z : p.zeros)
+    for (int j : c.tree().radius(c.position(std::size_t(z)), 3 * h)) skip[std::size_t(j)] = 1;
+  const SeamReport r = seam_continuity(c, p, skip);
+  const SideReport s = sides(c, p, skip);
+  std::printf("%zu patches, %zu seams; seam pairs %d, unexplained %d, worst %.3g h; jumps %d of %d; distortion mean "
+              "%.4f p95 %.4f\n",
+              p.patches.size(), p.seams.size(), r.checked, r.unexplained, r.worst / h, s.jumps, s.pairs,
+              p.distortion_mean, p.distortion_p95);
+  EXPECT_GT(r.checked, 100);
+  EXPECT_LE(r.unexplained, r.checked / 100);
+  // Measured 1.17 spacings on the torus with one hole (pairs next to the rim, just outside the zeros' 3).
+  EXPECT_LT(r.worst, 1.5 * h);
+  EXPECT_EQ(s.isolated, 0);
+  EXPECT_LE(s.jumps, s.pairs / 1000);
+}
+
+}  // namespace
+
+TEST(RimPatches, TorusWithOneHole) {
+  auto c = shapes::torus(2.0, 1.0, sampling(6000)).cut_hole(Vec3(3, 0, 0), 0.5);
+  auto p = param::parameterize(c);
+  // Every handle form: no interior zero, two on the rim; one critical level (the rim's), one cylinder.
+  expect_rim_cylinders(c, p, {1, 1, 0, 2, 1});
+  EXPECT_LT(p.distortion_mean, 1.05);
+}
+
+TEST(RimPatches, TorusWithTwoHoles) {
+  auto c = shapes::torus(2.0, 1.0, sampling(6000)).cut_hole(Vec3(3, 0, 0), 0.5).cut_hole(Vec3(-3, 0, 0), 0.5);
+  auto p = param::parameterize(c);
+  // The most uniform handle form: no interior zero, two on each rim; both rims on the one critical level.
+  expect_rim_cylinders(c, p, {1, 2, 0, 4, 1});
+  EXPECT_LT(p.distortion_mean, 1.05);
+}
+
+// A sphere with 3 holes (genus 0, b = 3): the most uniform combination of the boundary forms put the zero
+// within 5 spacings of a rim ("0 zeros found by index", session 3). The combination is now chosen for the
+// decomposition: b − 2 zeros found, no cylinder thinner than 5 % of the range (here: one rim alone at 1).
+TEST(GenusZeroPatches, SphereWithThreeHoles) {
+  auto c = shapes::sphere(1.0, sampling(6000));
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2 * M_PI * k / 3;
+    c = c.cut_hole(Vec3(std::cos(a), std::sin(a), 0), 0.4);
+  }
+  auto p = param::parameterize(c);
+  expect_genus0_cylinders(c, p, 3);
+  EXPECT_LT(p.distortion_mean, 1.08);  // measured 1.0498 (p95 1.114): rims of radius 0.4 on a unit sphere
+}
