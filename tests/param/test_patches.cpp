@@ -408,3 +408,16 @@ TEST(GenusZeroPatches, SphereWithThreeHoles) {
   expect_genus0_cylinders(c, p, 3);
   EXPECT_LT(p.distortion_mean, 1.08);  // measured 1.0498 (p95 1.114): rims of radius 0.4 on a unit sphere
 }
+
+// A sphere with 4 holes at the vertices of a tetrahedron: 2 zeros, 5 cylinders (the edges of the Reeb graph,
+// a tree with 4 leaves and 2 trivalent vertices). Measured at 12,000 points, holes of radius 0.3: mean
+// σ1/σ2 1.0478. (At 8,000 points the Morse function of the genus detection finds a spurious extremum, at
+// radius 0.45 it maps with a mean of 1.37: thin cylinders between holes 0.5 apart.)
+TEST(GenusZeroPatches, SphereWithFourHoles) {
+  auto c = shapes::sphere(1.0, sampling(12000));
+  const double s = 1 / std::sqrt(3.0);
+  for (const Vec3& d : {Vec3(s, s, s), Vec3(s, -s, -s), Vec3(-s, s, -s), Vec3(-s, -s, s)}) c = c.cut_hole(d, 0.3);
+  auto p = param::parameterize(c);
+  expect_genus0_cylinders(c, p, 4);
+  EXPECT_LT(p.distortion_mean, 1.08);
+}
