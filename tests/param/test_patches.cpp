@@ -411,8 +411,8 @@ TEST(GenusZeroPatches, SphereWithThreeHoles) {
 
 // A sphere with 4 holes at the vertices of a tetrahedron: 2 zeros, 5 cylinders (the edges of the Reeb graph,
 // a tree with 4 leaves and 2 trivalent vertices). Measured at 12,000 points, holes of radius 0.3: mean
-// σ1/σ2 1.0478. (At 8,000 points the Morse function of the genus detection finds a spurious extremum, at
-// radius 0.45 it maps with a mean of 1.37: thin cylinders between holes 0.5 apart.)
+// σ1/σ2 1.0478. (At 8,000 points the boundary detection finds 5 loops for radius 0.3 and the genus
+// detection a spurious extremum for 0.35; radius 0.45 maps with a mean of 1.37: thin cylinders.)
 TEST(GenusZeroPatches, SphereWithFourHoles) {
   auto c = shapes::sphere(1.0, sampling(12000));
   const double s = 1 / std::sqrt(3.0);
