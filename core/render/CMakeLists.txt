@@ -7,6 +7,7 @@ add_library(ps_render STATIC
   gl_context.cpp
   field.cpp
   splats.cpp
+  seam_sides.cpp
   image.cpp
   render.cpp
   plot.cpp)

@@ -31,6 +31,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/render/gl_context.h"
+#include "core/render/seam_sides.h"
 #include "core/render/splats.h"
 
 namespace ps::render {
@@ -76,9 +77,11 @@ vtkSmartPointer<vtkActor> actor_of(vtkPolyData* poly, bool shaded) {
 
 // θ at every splat vertex, for textures that resolve detail finer than a splat. Domain view: the vertex
 // positions themselves. Surface view: θ_i + G_i·(v − p_i), with G_i the least-squares gradient of θ in
-// point i's tangent plane from its 10 nearest neighbours, leaving out neighbours across a seam (another
-// patch, or a jump of θ well above the local rate). Without normals the points' own θ is used.
-std::vector<Vec2> vertex_theta(vtkPolyData* splats, const Scene& scene, int sides) {
+// point i's tangent plane from its nearest neighbours (nb, k per point), leaving out the neighbours across a
+// seam (another patch, or a jump of θ well above the local rate: seam_sides.h). Without normals the points'
+// own θ is used.
+std::vector<Vec2> vertex_theta(vtkPolyData* splats, const Scene& scene, const std::vector<int>& nb, int k,
+                               const SeamSides& seams) {
   const auto& d = scene.points;
   const std::size_t n = d.positions.size();
   std::vector<Vec2> out(std::size_t(splats->GetNumberOfPoints()));
@@ -91,38 +94,23 @@ std::vector<Vec2> vertex_theta(vtkPolyData* splats, const Scene& scene, int side
     return out;
   }
   const io::Array* th = d.find("theta");
-  const io::Array* patch = d.find("patch");
   auto theta = [&](std::size_t i) { return Vec2(th->at(i, 0), th->at(i, 1)); };
-  const int k = 10;
-  std::vector<int> nb = d.normals.empty() ? std::vector<int>() : nearest_neighbours(d.positions, k);
-  std::vector<double> ratio;
+  const std::vector<vtkIdType> offsets = splat_offsets(splats);
+  const bool gradient = !d.normals.empty() && !nb.empty();
   for (std::size_t i = 0; i < n; ++i) {
     Eigen::Matrix2d G = Eigen::Matrix2d::Zero();
     Vec3 t1 = Vec3::Zero(), t2 = Vec3::Zero();
-    if (!nb.empty()) {
+    if (gradient) {
       Vec3 nn = d.normals[i].normalized();
       Vec3 a = std::abs(nn.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
       t1 = nn.cross(a).normalized();
       t2 = nn.cross(t1);
-      ratio.clear();
-      for (int j = 0; j < k; ++j) {
-        int q = nb[i * k + std::size_t(j)];
-        if (q < 0) continue;
-        double dx = (d.positions[std::size_t(q)] - d.positions[i]).norm();
-        ratio.push_back(dx > 0 ? (theta(std::size_t(q)) - theta(i)).norm() / dx : 0);
-      }
-      std::vector<double> sorted = ratio;
-      std::sort(sorted.begin(), sorted.end());
-      // Lower quartile: near a seam up to half the neighbours lie across it, and the median could be theirs.
-      double med = sorted.empty() ? 0 : sorted[sorted.size() / 4];
       Eigen::Matrix2d AtA = Eigen::Matrix2d::Zero(), AtB = Eigen::Matrix2d::Zero();
       int used = 0;
-      for (int j = 0, r = 0; j < k; ++j) {
-        int q = nb[i * k + std::size_t(j)];
+      for (int j = 0; j < k; ++j) {
+        int q = nb[i * std::size_t(k) + std::size_t(j)];
         if (q < 0) continue;
-        double rq = ratio[std::size_t(r++)];
-        if (rq > 2.5 * med) continue;  // across a seam
-        if (patch && patch->at(std::size_t(q)) != patch->at(i)) continue;
+        if (!seams.empty() && std::binary_search(seams.first(i), seams.last(i), q)) continue;  // across a seam
         Vec3 dv = d.positions[std::size_t(q)] - d.positions[i];
         Vec2 a2(dv.dot(t1), dv.dot(t2));
         Vec2 b = theta(std::size_t(q)) - theta(i);
@@ -132,8 +120,7 @@ std::vector<Vec2> vertex_theta(vtkPolyData* splats, const Scene& scene, int side
       }
       if (used >= 3 && AtA.determinant() > 1e-12 * AtA.trace() * AtA.trace()) G = AtA.ldlt().solve(AtB).transpose();
     }
-    for (int v = 0; v < sides; ++v) {
-      vtkIdType id = vtkIdType(i) * sides + v;
+    for (vtkIdType id = offsets[i]; id < offsets[i + 1]; ++id) {
       double p[3];
       splats->GetPoint(id, p);
       Vec3 dv = Vec3(p[0], p[1], p[2]) - d.positions[i];
@@ -174,9 +161,9 @@ vtkSmartPointer<vtkActor> checker_actor(vtkPolyData* splats, const std::vector<V
 
 // Pulls each splat's corners into the patch rectangle holding its point, so patches end in straight edges
 // instead of a fringe of half splats (a point outside every rectangle is left alone).
-void clamp_to_patches(vtkPolyData* splats, const Points& points, int sides,
-                      const std::vector<Eigen::AlignedBox2d>& rects) {
+void clamp_to_patches(vtkPolyData* splats, const Points& points, const std::vector<Eigen::AlignedBox2d>& rects) {
   vtkPoints* pts = splats->GetPoints();
+  const std::vector<vtkIdType> offsets = splat_offsets(splats);
   for (std::size_t i = 0; i < points.size(); ++i) {
     Vec2 c = points[i].head<2>();
     const Eigen::AlignedBox2d* box = nullptr;
@@ -186,8 +173,7 @@ void clamp_to_patches(vtkPolyData* splats, const Points& points, int sides,
         break;
       }
     if (!box) continue;
-    for (int k = 0; k < sides; ++k) {
-      vtkIdType id = vtkIdType(i) * sides + k;
+    for (vtkIdType id = offsets[i]; id < offsets[i + 1]; ++id) {
       double p[3];
       pts->GetPoint(id, p);
       p[0] = std::clamp(p[0], box->min().x(), box->max().x());
@@ -573,12 +559,30 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
   int sides = mean_radius * px_per_unit >= kHexagonPixels ? 6 : 4;
   if (sides == 4)
     for (auto& r : radii) r *= std::cos(M_PI / 6) / std::cos(M_PI / 4);
-  auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ(), sides);
-  if (domain && !scene.patch_rects.empty()) clamp_to_patches(splats, data.positions, sides, scene.patch_rects);
-  if (field.kind == FieldKind::checkerboard || field.kind == FieldKind::isolines) {
+  // Seams on the surface (issue 3, the double torus's ragged band): the splats of two patches overlap by
+  // about a splat radius where they meet, each coloured or textured by its own patch (the checker's phase
+  // jumps by the seam's translation), and the depth test mixed them per pixel. Each splat is clipped at the
+  // bisector plane of every neighbour pair across a seam, so a fragment shows the side of its nearest
+  // sample: one line instead of a band (test_render_seams). Only for fields that differ across seams.
+  const bool textured = field.kind == FieldKind::checkerboard || field.kind == FieldKind::isolines;
+  const int k_seams = 10;
+  std::vector<int> nb;
+  SeamSides seams;
+  if (!domain && (textured || field.kind == FieldKind::categorical)) {
+    const io::Array* patch = data.find("patch");
+    const io::Array* theta = textured ? data.find("theta") : nullptr;
+    if (patch || theta) {
+      nb = nearest_neighbours(data.positions, k_seams);
+      seams = seam_sides(data.positions, nb, k_seams, patch, theta);
+    }
+  }
+  auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ(),
+                            sides, &seams);
+  if (domain && !scene.patch_rects.empty()) clamp_to_patches(splats, data.positions, scene.patch_rects);
+  if (textured) {
     // θ at every splat vertex, and a texture: a 2×2 checker (nearest filtering) or a 1-D colour map with
     // the isolines baked in draws square edges and lines at the image's resolution, not the points'.
-    std::vector<Vec2> vt = vertex_theta(splats, scene, sides);
+    std::vector<Vec2> vt = vertex_theta(splats, scene, nb, k_seams, seams);
     if (field.kind == FieldKind::checkerboard)
       renderer->AddActor(checker_actor(splats, vt, field.checker_size, !domain));
     else
