@@ -34,9 +34,10 @@ assert(not ok and err:find("threshold"), "fracture without a threshold was accep
 ok, err = pcall(s.fracture, s, {threshold = sigma_c, cracks = {{patch = 1, points = {{u0, v0}, {5, 5}}}}})
 assert(not ok and err:find("outside"), "a crack outside the patch was accepted: " .. tostring(err))
 assert(#s:cracks() == 0)
--- One crack (a single tear, Fig. 11): under a fixed force the ligament's net stress passes σc once the tear is
--- about a third across, and the max-stress rule then starts cracks all over it (docs/fracture.md).
-s:fracture{threshold = sigma_c, secondary = 1.5, refine = 1, max_cracks = 1,
+-- Any number of cracks (max_cracks = 64): under the fixed force the ligament's net stress and bending pass σc
+-- once the tear is about a third across, but that stress is the tear's process zone (over-stressed nodes
+-- connected to its tip), so no new crack starts there (docs/fracture.md).
+s:fracture{threshold = sigma_c, secondary = 1.5, refine = 1,
            cracks = {{patch = patch, points = {{u0, v0}, {u1, v1}}}}}
 local n0 = s:info().nodes
 
@@ -45,8 +46,15 @@ local r = s:run{dt = 0.002, steps = 100, on_frame = function(f)
   return not (#cr > 0 and cr[1].back ~= "active")    -- stop once the crack has run through
 end}
 local cracks, frames = s:cracks(), s:fracture_frames()
-local grown = 0
-for _, f in ipairs(frames) do grown = grown + f.seconds end
+local grown, zone, started = 0, 0, 0
+for _, f in ipairs(frames) do
+  grown = grown + f.seconds
+  zone = math.max(zone, f.in_process_zones)
+  started = started + f.initiated
+end
+print(string.format("%d new cracks; up to %d nodes above the threshold lay in the tear's process zone", started, zone))
+assert(started == 0 and #cracks == 1, "a crack started in the ligament ahead of the tear")
+assert(zone > 0, "the ligament was never over-stressed: the scenario does not test the process zone")
 print(string.format("%d steps, %d cracks, nodes %d -> %d, %d fracture frames (%.3f s each on average)",
                     r.steps, #cracks, n0, s:info().nodes, #frames, grown / math.max(#frames, 1)))
 assert(#cracks >= 1, "the notch did not grow")

@@ -151,11 +151,14 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       // straight mode-I crack wander 5° off its line over the plate).
       const int base_leaf = base_tree_.locate(patch, tip);
       const double ahead = base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : cell;
-      // Near a free side, half way to it (measured: probing at the tip itself stopped a tear 0.1 short of
-      // the far edge; the tip's own stress is the transparent blend of both faces).
+      // Within 4 cells of a side, a quarter of the way to it: the last ligament bends (tension at the tip,
+      // compression at the side), and one cell ahead read its compressed half (measured: scenario 401 with any
+      // number of cracks stalled 0.085 short of the far edge while the two halves, hinged on the ligament, bent
+      // and started cracks at their far edges; probing at the tip itself stopped a tear 0.1 short, the tip's own
+      // stress being the transparent blend of both faces).
       Vec2 probe = tip + ahead * out;
-      const BoxExit exit = exit_box(domain_.patches[std::size_t(patch)], tip, probe);
-      if (exit.exits) probe = tip + 0.5 * exit.s * ahead * out;
+      const BoxExit exit = exit_box(domain_.patches[std::size_t(patch)], tip, tip + 4 * ahead * out);
+      if (exit.exits) probe = tip + std::min(1.0, exit.s) * ahead * out;
       shell::ShapeValues s;
       try {
         s = d.evaluate(patch, probe, 2);
