@@ -158,11 +158,13 @@ TEST(ReferenceSurface, ChartWithEmptyCornersIntegratesOnlyTheCloud) {
 
 TEST(ReferenceSurface, TooSparseACloudIsAClearError) {
   auto s = testing::plate(1, 1, 60);
+  // More nodes than points is refused before any node is placed (each node needs points in its support).
   try {
     discretize(*s.cloud, s.param, options(1600));
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("influences no cloud point"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nodes = 1600 is more than the cloud's 60 points"), std::string::npos)
+        << e.what();
   }
   auto t = testing::plate(1, 1, 500);
   param::Parameterization p = t.param;
