@@ -342,7 +342,28 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
     }
   }
   // Points the trees did not reach (next to a zero, or behind inconsistent labels): θ1 from a reached
-  // neighbour of the same piece plus the local increment ∫ω1 (midpoint rule), no labels involved.
+  // neighbour of the same piece plus the local increment ∫ω1 (midpoint rule), no labels involved; then
+  // snapped to the conjugate itself, T1 − n·P1 for the integer combination n nearest that estimate, when
+  // one is nearest by far. ω1 is least accurate exactly where the trees could not go: on the opened bunny's
+  // base, next to its rounded edge (a fold about 1.5 spacings across), the gradient stencil straddles the
+  // fold, ω1 disagrees with the differences of T1 and F by 1.5-2× the tolerance above on most edges, and
+  // four points filled by ∫ω1 sat 1.6-1.9 spacings off in θ1 (the "5-point defect", test_param_bunny_map).
+  // T1 comes from the Laplacian, not from ω, and is smooth there.
+  auto snapped = [&](int j, const Eigen::VectorXi& Nj, double estimate) {
+    double best = std::numeric_limits<double>::infinity(), second = best, value = estimate;
+    Eigen::VectorXi c = Eigen::VectorXi::Constant(nc, -1);
+    for (;;) {
+      const double v = form.T1[j] - (Nj + c).cast<double>().dot(P1), d = std::abs(v - estimate);
+      if (d < best) second = best, best = d, value = v;
+      else if (d < second) second = d;
+      int a = 0;
+      while (a < nc && c[a] == 1) c[a++] = -1;
+      if (a == nc) break;
+      ++c[a];
+    }
+    const double local = h * (w1[std::size_t(j)].norm() + 1e-3 * w_median);
+    return best < 5 * local && second > 4 * best ? value : estimate;
+  };
   std::vector<char> in_tree(n, 0);
   for (std::size_t i = 0; i < n; ++i) in_tree[i] = N[i].size() == nc;
   {
@@ -355,7 +376,8 @@ double cut_into_cylinders(const pointcloud::Cloud& cloud, const GradientOperator
       for (int j : adj[std::size_t(i)]) {
         if (N[std::size_t(j)].size() || label[std::size_t(j)] != label[std::size_t(i)] || !same_piece(i, j)) continue;
         N[std::size_t(j)] = N[std::size_t(i)];
-        T[std::size_t(j)] = T[std::size_t(i)] + 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[std::size_t(i)]);
+        T[std::size_t(j)] = snapped(j, N[std::size_t(j)],
+                                    T[std::size_t(i)] + 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[std::size_t(i)]));
         queue.push(j);
       }
     }

@@ -13,19 +13,13 @@
 #include "core/common/error.h"
 #include "core/param/parameterize.h"
 #include "core/pointcloud/shapes.h"
+#include "tests/param/seam_residual.h"
 #include "tests/pointcloud/opened_bunny.h"
 
 using namespace ps;
 namespace shapes = ps::pointcloud::shapes;
 
 namespace {
-
-shapes::Sampling sampling(int n, std::uint64_t seed = 1) {
-  shapes::Sampling s;
-  s.n = n;
-  s.seed = seed;
-  return s;
-}
 
 struct SideReport {
   int isolated = 0;       // points whose patch none of their 8 nearest neighbours shares
@@ -96,15 +90,7 @@ SeamReport seam_continuity(const pointcloud::Cloud& c, const param::Parameteriza
       const double H = p.patches[std::size_t(p.patch[a])].domain.sizes().y();
       if (p.patch[a] == p.patch[std::size_t(b)] && std::abs(direct.x()) < 0.5 * P && std::abs(direct.y()) < 0.5 * H) continue;
       ++r.checked;
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& s : p.seams)
-        for (int dir = 0; dir < 2; ++dir) {
-          const int from = dir ? s.patch_b : s.patch_a, to = dir ? s.patch_a : s.patch_b;
-          if (from != p.patch[a] || to != p.patch[std::size_t(b)]) continue;
-          const Vec2 y = p.theta[a] + inc;
-          const Vec2 mapped = dir ? Vec2(s.rotation.transpose() * (y - s.translation)) : Vec2(s.rotation * y + s.translation);
-          best = std::min(best, (mapped - p.theta[std::size_t(b)]).norm());
-        }
+      const double best = test::seam_residual(p, int(a), b, inc);
       if (best > 3 * c.spacing())
         ++r.unexplained;
       else
@@ -171,7 +157,7 @@ std::vector<SideLengths> side_lengths(const param::Parameterization& p) {
 // the rectangles of the two handles overlapped in the plane (patch 2 began inside patch 1), so the domain
 // view mixed them. Now they are laid apart.
 TEST(PatchSides, DoubleTorusPointsSitInTheirOwnPatch) {
-  auto c = shapes::double_torus(1.0, 0.3, sampling(12000));
+  auto c = shapes::double_torus(1.0, 0.3, shapes::Sampling{12000, 1});
   auto p = param::parameterize(c);
   ASSERT_EQ(p.genus, 2);
   ASSERT_EQ(p.patches.size(), 3u);
@@ -382,7 +368,7 @@ void expect_rim_cylinders(const pointcloud::Cloud& c, const param::Parameterizat
 }  // namespace
 
 TEST(RimPatches, TorusWithOneHole) {
-  auto c = shapes::torus(2.0, 1.0, sampling(6000)).cut_hole(Vec3(3, 0, 0), 0.5);
+  auto c = shapes::torus(2.0, 1.0, shapes::Sampling{6000, 1}).cut_hole(Vec3(3, 0, 0), 0.5);
   auto p = param::parameterize(c);
   // Every handle form: no interior zero, two on the rim; one critical level (the rim's), one cylinder.
   expect_rim_cylinders(c, p, {1, 1, 0, 2, 1});
@@ -390,7 +376,7 @@ TEST(RimPatches, TorusWithOneHole) {
 }
 
 TEST(RimPatches, TorusWithTwoHoles) {
-  auto c = shapes::torus(2.0, 1.0, sampling(6000)).cut_hole(Vec3(3, 0, 0), 0.5).cut_hole(Vec3(-3, 0, 0), 0.5);
+  auto c = shapes::torus(2.0, 1.0, shapes::Sampling{6000, 1}).cut_hole(Vec3(3, 0, 0), 0.5).cut_hole(Vec3(-3, 0, 0), 0.5);
   auto p = param::parameterize(c);
   // The most uniform handle form: no interior zero, two on each rim; both rims on the one critical level.
   expect_rim_cylinders(c, p, {1, 2, 0, 4, 1});
@@ -401,7 +387,7 @@ TEST(RimPatches, TorusWithTwoHoles) {
 // within 5 spacings of a rim ("0 zeros found by index", session 3). The combination is now chosen for the
 // decomposition: b − 2 zeros found, no cylinder thinner than 5 % of the range (here: one rim alone at 1).
 TEST(GenusZeroPatches, SphereWithThreeHoles) {
-  auto c = shapes::sphere(1.0, sampling(6000));
+  auto c = shapes::sphere(1.0, shapes::Sampling{6000, 1});
   for (int k = 0; k < 3; ++k) {
     const double a = 2 * M_PI * k / 3;
     c = c.cut_hole(Vec3(std::cos(a), std::sin(a), 0), 0.4);
@@ -416,7 +402,7 @@ TEST(GenusZeroPatches, SphereWithThreeHoles) {
 // σ1/σ2 1.0478. (At 8,000 points the boundary detection finds 5 loops for radius 0.3 and the genus
 // detection a spurious extremum for 0.35; radius 0.45 maps with a mean of 1.37: thin cylinders.)
 TEST(GenusZeroPatches, SphereWithFourHoles) {
-  auto c = shapes::sphere(1.0, sampling(12000));
+  auto c = shapes::sphere(1.0, shapes::Sampling{12000, 1});
   const double s = 1 / std::sqrt(3.0);
   for (const Vec3& d : {Vec3(s, s, s), Vec3(s, -s, -s), Vec3(-s, s, -s), Vec3(-s, -s, s)}) c = c.cut_hole(d, 0.3);
   auto p = param::parameterize(c);
@@ -426,7 +412,7 @@ TEST(GenusZeroPatches, SphereWithFourHoles) {
 
 // Genus 2 with one hole on the outer equator: the chosen handle form has 2 interior zeros and 2 on the rim.
 TEST(RimPatches, DoubleTorusWithOneHole) {
-  auto dt = shapes::double_torus(1.0, 0.3, sampling(10000));
+  auto dt = shapes::double_torus(1.0, 0.3, shapes::Sampling{10000, 1});
   std::size_t far = 0;
   for (std::size_t i = 0; i < dt.size(); ++i)
     if (dt.position(i).x() > dt.position(far).x()) far = i;
