@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "core/common/error.h"
+#include "core/common/log.h"
 
 namespace ps::param {
 
@@ -87,9 +88,12 @@ GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int or
       throw Error("gradient: the neighbourhood of point " + std::to_string(i) +
                   " is degenerate (its " + std::to_string(k) +
                   " neighbours lie on a line in the tangent plane); use more neighbours or resample the cloud");
-    if (order == 1) {
+    auto linear_fit = [&] {
       const Eigen::Matrix2d Ainv = A.inverse();
       for (int a = 0; a < k; ++a) coef_[i * std::size_t(k) + a] = w[a] * (Ainv * d[a]);
+    };
+    if (order == 1) {
+      linear_fit();
       continue;
     }
     // Quadratic fit in scaled coordinates (u, v)/h for conditioning; rows 0-1 of the solution are h·∇f.
@@ -102,13 +106,24 @@ GradientOperator::GradientOperator(const pointcloud::Cloud& cloud, int k, int or
       Q += w[a] * b[a] * b[a].transpose();
     }
     Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(Q);
-    if (!(ldlt.info() == Eigen::Success && ldlt.rcond() > 1e-9))
-      throw Error("gradient: the neighbourhood of point " + std::to_string(i) + " cannot carry a quadratic fit (its " +
-                  std::to_string(k) + " neighbours are too few or too flat); use more neighbours or resample the cloud");
+    if (!(ldlt.info() == Eigen::Success && ldlt.rcond() > 1e-9)) {
+      // The neighbours span the plane but not the quadratics: they lie on two lines (scan lines, a mesh's
+      // vertex columns on a flat wall: three_peaks.off, whose 16 neighbours of a wall corner sit on two
+      // columns, so u and u² are the same column of the fit), or on a conic (the ring of a cone's apex,
+      // mask_cone.off). The linear fit above is well posed there (its 2×2 moments passed the line test):
+      // use it at this point, first order instead of second, rather than refuse the cloud.
+      linear_fit();
+      ++linear_points_;
+      continue;
+    }
     // Rows 0-1 of Q⁻¹ (Q is symmetric: its columns 0-1), then each coefficient is a 2×5 product.
     const Eigen::Matrix<double, 5, 2> R = ldlt.solve(Eigen::Matrix<double, 5, 2>::Identity());
     for (int a = 0; a < k; ++a) coef_[i * std::size_t(k) + a] = (w[a] / h) * (R.transpose() * b[a]);
   }
+  if (linear_points_ > 0)
+    log::detail("gradient: " + std::to_string(linear_points_) + " of " + std::to_string(n_) +
+                " points use the linear fit (their " + std::to_string(k) +
+                " neighbours cannot carry the quadratic terms: two lines or a conic)");
 }
 
 Vec3 GradientOperator::at(int i, const Eigen::VectorXd& f, const Cut* cut, double period) const {

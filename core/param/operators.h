@@ -46,11 +46,14 @@ class GradientOperator {
   // quadratic terms u², uv, v² (k >= 8), so the gradient at p is exact for quadratics in the tangent plane
   // and its error O(h²): what the conformal factor and distortion measurements need (docs/param.md).
   // Throws ps::Error when a neighbourhood is degenerate (all neighbours on a line in the tangent plane).
+  // A neighbourhood that spans the plane but cannot carry the quadratic terms (neighbours on two lines or
+  // on a conic) gets the linear fit at that point; linear_points() counts them.
   GradientOperator(const pointcloud::Cloud& cloud, int k = 16, int order = 2);
 
   std::size_t size() const { return n_; }
   int k() const { return k_; }
   int order() const { return order_; }
+  std::size_t linear_points() const { return linear_points_; }
 
   // ∇f at point i (a tangent vector in R³).
   Vec3 at(int i, const Eigen::VectorXd& f, const Cut* cut = nullptr, double period = 1) const;
@@ -78,6 +81,7 @@ class GradientOperator {
   std::size_t n_ = 0;
   int k_ = 0;
   int order_ = 2;
+  std::size_t linear_points_ = 0;  // order 2: points whose neighbours could only carry the linear fit
   std::vector<int> index_;             // n × k neighbour indices (a copy: the cloud's cache may move on)
   std::vector<pointcloud::Frame> frames_;
   std::vector<Eigen::Vector2d> coef_;  // n × k

@@ -90,3 +90,37 @@ TEST(ParamGradient, RejectsTooFewPoints) {
   EXPECT_THROW(GradientOperator(c, 250), ps::Error);
   EXPECT_THROW(GradientOperator(c, 2), ps::Error);
 }
+
+// A flat wall sampled in vertex columns 1 apart, 0.34 apart along each column (three_peaks.off's side walls:
+// its vertices sit in columns): the 16 neighbours of a point of the first or last column lie on two columns,
+// so u and u² are one column of the quadratic fit. Those points take the linear fit (exact on linear
+// functions too) instead of the operator refusing the cloud; the other points keep the quadratic one.
+TEST(ParamGradient, TwoColumnNeighbourhoodsTakeTheLinearFit) {
+  Points x, nrm;
+  const int columns = 8, rows = 40;
+  for (int c = 0; c < columns; ++c)
+    for (int r = 0; r < rows; ++r) {
+      x.push_back(Vec3(c * 1.0, r * 0.34, 0.0));
+      nrm.push_back(Vec3::UnitZ());
+    }
+  pointcloud::Cloud cloud(x, nrm);
+  GradientOperator g(cloud, 16);
+  // Points of the outer columns away from the corners see their own column and the next one only.
+  EXPECT_GE(g.linear_points(), std::size_t(2 * (rows - 8)));
+  EXPECT_LT(g.linear_points(), std::size_t(columns * rows / 2));
+  Eigen::VectorXd f(cloud.size()), q(cloud.size());
+  const Vec3 a(0.7, -1.3, 0);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    f[Eigen::Index(i)] = a.dot(cloud.position(i)) + 5;
+    q[Eigen::Index(i)] = cloud.position(i).y() * cloud.position(i).y();
+  }
+  double worst = 0;
+  for (const Vec3& v : g.gradient(f)) worst = std::max(worst, (v - a).norm());
+  EXPECT_LT(worst, 1e-10);
+  // Inside (three columns in every stencil) the quadratic fit is exact on y²: ∂y = 2y.
+  const Points gq = g.gradient(q);
+  const std::size_t mid = std::size_t(columns / 2) * rows + rows / 2;
+  EXPECT_NEAR(gq[mid].y(), 2 * cloud.position(mid).y(), 1e-9);
+  // Order 1 (the paper's fit) never needs the fallback.
+  EXPECT_EQ(GradientOperator(cloud, 16, 1).linear_points(), 0u);
+}
