@@ -421,3 +421,23 @@ TEST(RimPatches, DoubleTorusWithOneHole) {
   expect_rim_cylinders(c, p, {2, 1, 2, 2, 4});
   EXPECT_LT(p.distortion_mean, 1.03);  // measured 1.0075
 }
+
+// combine on a torus with holes: 2 integer handle coefficients, then the boundary form's real one (the rim
+// of hole 2 then sits at θ2 = 0.5 instead of 0). Measured: mean 1.0125 against the default's 1.0246. A
+// fractional handle coefficient is an error (the level curves would not close).
+TEST(RimPatches, TorusWithTwoHolesAndABoundaryCoefficient) {
+  auto c = shapes::torus(2.0, 1.0, shapes::Sampling{6000, 1}).cut_hole(Vec3(3, 0, 0), 0.5).cut_hole(Vec3(-3, 0, 0), 0.5);
+  param::ParamOptions o;
+  o.combine = {1, 0, 0.5};
+  auto p = param::parameterize(c, o);
+  // Both rims still carry two zeros each, now on two critical levels (0 and 0.5): two cylinders.
+  expect_rim_cylinders(c, p, {1, 2, 0, 4, 2});
+  EXPECT_LT(p.distortion_mean, 1.03);
+  o.combine = {0.5, 0, 0};
+  try {
+    param::parameterize(c, o);
+    ADD_FAILURE() << "a fractional handle coefficient was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("must be integers"), std::string::npos) << e.what();
+  }
+}
