@@ -369,3 +369,38 @@ TEST(Fracture, TwoNotchesUnderAFixedForceGrowTwoMirrorCracks) {
     EXPECT_LT(angle_from_y_deg(q[3] - q[1]), 8.0);
   }
 }
+
+// In-plane bending (the right edge's upper half pulled, its lower half pushed, the left edge held in x): the top
+// half is in tension, up to 1.5 σc at the top edge. A crack seeded in the compressed half has active tips but no
+// over-stressed zone, so the tension side is a region of its own: a crack starts there, at its maximum (near the
+// top edge, far from the seeded tips and from the loaded edge), across the bending stress.
+TEST(Fracture, ASeparateStressMaximumStartsACrackBesideAnActiveOne) {
+  const Plate p = make_plate(2500);
+  auto s = std::make_unique<Shell>(*p.cloud, *p.param, plate_options(300));
+  std::vector<int> upper, lower;
+  for (int i : p.right) (p.cloud->position(std::size_t(i)).y() > 0 ? upper : lower).push_back(i);
+  s->fix(p.left, "xz");
+  s->fix(p.right, "z");
+  s->fix({p.left_mid}, "y");
+  // σ_top = 6M/(t W²) with M = F·(W/2) (the halves' resultants act at ±W/4: M = 2·F·W/4).
+  const double sigma_c = 1e4, sigma_top = 1.5 * sigma_c, F = sigma_top * kThickness * 1.0 / 3.0;
+  s->force(upper, [F](double) { return Vec3(F, 0, 0); });
+  s->force(lower, [F](double) { return Vec3(-F, 0, 0); });
+  FractureOptions o;
+  o.threshold = sigma_c;
+  auto f = enable_fracture(*s, p.cloud, p.param, o);
+  f->add_crack(*s, 0, {Vec2(-0.1, -0.3), Vec2(0.1, -0.3)});   // horizontal, in the compressed half
+  s->solve_static({});
+  const FractureFrame fr = f->update(*s);
+  std::printf("max stress %.3g; new cracks %d at (%.3f, %.3f); %d over-stressed sites in process zones\n", fr.max_stress,
+              fr.initiated, fr.initiated_at.x(), fr.initiated_at.y(), fr.in_process_zones);
+  EXPECT_NEAR(fr.max_stress, sigma_top, 0.1 * sigma_top);   // beam theory at the top edge (measured 1.45e4)
+  ASSERT_EQ(fr.initiated, 1);
+  ASSERT_EQ(f->cracks().size(), 2u);
+  EXPECT_EQ(f->cracks()[0].front, TipState::active);   // the seeded crack stays active
+  EXPECT_GT(fr.initiated_at.y(), 0.3);                  // on the tension side, near the top edge
+  EXPECT_LT(fr.initiated_at.x(), 0.5 - 2 * 0.0625);     // not at the loaded edge
+  EXPECT_GT((fr.initiated_at - Vec2(0.1, -0.3)).norm(), 0.5);
+  const auto& q = f->cracks()[1].pieces[0].points;
+  EXPECT_LT(angle_from_y_deg(q.back() - q.front()), 5.0);   // across the bending stress (along x)
+}
