@@ -19,3 +19,7 @@ endif()
 pointshell_gtest(test_param_patches DATA
   SOURCES test_patches.cpp
   LIBS ps_param ps_test_bunny)
+# param-seams: the opened bunny's map itself (no outliers of the θ rate between neighbours).
+pointshell_gtest(test_param_bunny_map DATA
+  SOURCES test_bunny_map.cpp
+  LIBS ps_param ps_test_bunny)
