@@ -185,6 +185,7 @@ FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& l
     Eigen::VectorXd F;
     Points w;
     std::vector<int> zeros;
+    int extrema = 0;      // interior clusters of index +1: F is not a harmonic function there
     double thinnest = 0;  // fraction of the range
   };
   auto evaluate = [&](const std::vector<double>& c) {
@@ -202,6 +203,8 @@ FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& l
     for (const auto& z : find_indexed_points(cloud, r.w, changes, excluded, singular, io))
       if (z.index < 0 && !z.touches_singular)
         for (int m = 0; m < -z.index; ++m) r.zeros.push_back(z.point);
+      else if (z.index > 0 && !z.touches_singular)
+        ++r.extrema;
     // Thin cylinders: a zero's level next to a rim's value or to another zero's level.
     std::vector<double> rims{0.0};
     for (double v : c) rims.push_back(v);
@@ -223,16 +226,18 @@ FormsChart boundary_forms_map(const pointcloud::Cloud& cloud, const Laplacian& l
   for (std::size_t t = 0;; ++t) {
     if (t > 0) {
       Tried r = evaluate(candidates[t]);
-      if (r.zeros.size() == b - 2 && r.thinnest >= 0.05) {
+      if (r.zeros.size() == b - 2 && r.extrema == 0 && r.thinnest >= 0.05) {
         chosen = t;
         kept = std::move(r);
         break;
       }
-      tried += " " + std::to_string(r.zeros.size()) + " zeros, thinnest level gap " + std::to_string(r.thinnest) + ";";
-    } else if (kept.zeros.size() == b - 2 && kept.thinnest >= 0.05) {
+      tried += " " + std::to_string(r.zeros.size()) + " zeros, " + std::to_string(r.extrema) +
+               " extrema, thinnest level gap " + std::to_string(r.thinnest) + ";";
+    } else if (kept.zeros.size() == b - 2 && kept.extrema == 0 && kept.thinnest >= 0.05) {
       break;
     } else {
-      tried += " " + std::to_string(kept.zeros.size()) + " zeros, thinnest level gap " + std::to_string(kept.thinnest) + ";";
+      tried += " " + std::to_string(kept.zeros.size()) + " zeros, " + std::to_string(kept.extrema) +
+               " extrema, thinnest level gap " + std::to_string(kept.thinnest) + ";";
     }
     if (t + 1 == candidates.size()) {
       kept = evaluate(candidates[0]);  // none better: the first, whose zeros the decomposition reports
