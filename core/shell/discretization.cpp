@@ -103,6 +103,28 @@ bool on_surface(const Quadtree& tree, const Occupancy& o, const param::Parameter
   return false;
 }
 
+// The largest leaf size met walking from leaf c's centre straight toward patch side `side`, over at most
+// `reach` (model units) or to the side (a uniform tree: c's own size).
+Vec2 coarsest_toward(const Quadtree& tree, int c, int side, double reach) {
+  const Cell& start = tree.cell(c);
+  const int ac = across_axis(side);
+  const double dir = (side == 0 || side == 2) ? -1.0 : 1.0;  // sides 0/2 at the low ends (side_line)
+  Vec2 size = start.size, p = start.center();
+  double walked = 0;
+  for (int leaf = c; leaf >= 0 && walked < reach;) {
+    const Cell& l = tree.cell(leaf);
+    size = size.cwiseMax(l.size);
+    const double edge = dir < 0 ? l.lo[ac] : l.lo[ac] + l.size[ac];
+    const double step = std::abs(edge - p[ac]) + 1e-9 * l.size[ac];
+    p[ac] = edge + dir * 1e-9 * l.size[ac];
+    walked += step;
+    const int next = tree.locate(start.patch, p);  // clamped into the patch: the same leaf past the side
+    if (next == leaf) break;
+    leaf = next;
+  }
+  return size;
+}
+
 }  // namespace
 
 // === Nodes
@@ -114,6 +136,8 @@ std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterizatio
   const std::vector<SeamMap> maps = seam_maps(param);
   const int order = basis_order(basis);
   std::vector<Node> nodes;
+  Vec2 tree_max_size = Vec2::Zero();
+  for (int c : tree.leaves()) tree_max_size = tree_max_size.cwiseMax(tree.cell(c).size);
   for (int c : tree.leaves()) {
     const Cell& cell = tree.cell(c);
     Node n;
@@ -125,11 +149,16 @@ std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterizatio
     // A point on a free side sees nodes on one side only, at distances (k + ½)·cell: the nodes
     // k = 0..order must reach it with a weight clearly above zero, so their supports are widened
     // across that side to (distance + margin).
+    // The rule is at the scale of the leaves between the node and the side, not of the node's own leaf: a
+    // coarse leaf at a free side next to finer ones (three_peaks.off at 400 nodes: a corner leaf of side 60
+    // beside leaves of 30) has its own node and the fine nodes 1.5 and 2.5 of their cells away, and a Gauss
+    // point near the side then saw two columns of nodes only (x² singular for the quadratic basis, the
+    // linear one collinear: "moment matrix singular" whatever eta or the node count).
     const Eigen::AlignedBox2d& domain = param.patches[std::size_t(cell.patch)].domain;
     for (int side = 0; side < 4; ++side) {
       const int ac = across_axis(side), al = along_axis(side);
       const double d = -beyond_side(domain, side, n.theta);
-      if (d >= (order + 1) * cell.size[ac]) continue;
+      if (d >= (order + 1) * coarsest_toward(tree, c, side, (order + 1) * tree_max_size[ac])[ac]) continue;
       bool glued = false;
       for (const SeamMap& m : maps)
         if (m.from_patch == cell.patch && m.side == side && n.theta[al] >= m.lo && n.theta[al] <= m.hi) glued = true;

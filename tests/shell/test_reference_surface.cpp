@@ -175,5 +175,40 @@ TEST(ReferenceSurface, TooSparseACloudIsAClearError) {
   EXPECT_THROW(discretize(*t.cloud, t.param, o), Error);
 }
 
+// A column of coarse leaves at a free side beside finer leaves (three_peaks.off at 400 nodes: corner leaves of
+// 60 next to leaves of 30). The fine nodes 1.5 and 2.5 of their cells from the side
+// are more than order + 1 = 3 of their own cells away, so their supports were not widened, and a Gauss point
+// of the coarse leaf near the side saw two columns of nodes: "moment matrix singular" whatever eta. The
+// widening now reads the coarsest leaf between a node and the side; the quadratic basis is then complete
+// there (it reproduces x², y² and xy).
+TEST(ReferenceSurface, CoarseLeafBesideFinerOnesAtAFreeSide) {
+  auto s = testing::plate(1, 1, 4000);
+  QuadtreeOptions qo;
+  qo.spacing = 0.25;
+  Quadtree tree = Quadtree::build(s.param, qo);
+  ASSERT_EQ(tree.leaf_count(), 16);
+  // The first column stays coarse (0.25), the rest is split once (0.125): 2:1 balanced.
+  for (double x : {-0.125, 0.125, 0.375})
+    for (double y : {-0.375, -0.125, 0.125, 0.375}) tree.split(tree.locate(0, Vec2(x, y)));
+  ASSERT_TRUE(tree.balanced());
+  ASSERT_EQ(tree.cell(tree.locate(0, Vec2(-0.45, -0.45))).size.maxCoeff(), 0.25);
+  ASSERT_EQ(tree.leaf_count(), 4 + 12 * 4);
+  const Discretization d = rediscretize(*s.cloud, s.param, options(16), tree);
+  EXPECT_LT(d.fit.max, 1e-8);  // a plane: the fit is exact (to roundoff) wherever the basis is complete
+  for (const Vec2 t : {Vec2(-0.49, -0.49), Vec2(-0.49, -0.3), Vec2(-0.3, -0.49), Vec2(-0.45, -0.4)}) {
+    const ShapeValues v = d.shape_functions.evaluate(0, t, 0);
+    double xx = 0, xy = 0, yy = 0;
+    for (int k = 0; k < v.size(); ++k) {
+      const Vec2& q = d.nodes[std::size_t(v.nodes[std::size_t(k)])].theta;
+      xx += v.N[k] * q.x() * q.x();
+      xy += v.N[k] * q.x() * q.y();
+      yy += v.N[k] * q.y() * q.y();
+    }
+    EXPECT_NEAR(xx, t.x() * t.x(), 1e-9);
+    EXPECT_NEAR(xy, t.x() * t.y(), 1e-9);
+    EXPECT_NEAR(yy, t.y() * t.y(), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace ps::shell
