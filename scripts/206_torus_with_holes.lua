@@ -1,8 +1,8 @@
 -- 206: issue 3, genus >= 1 with boundaries from Lua: a torus with one hole and with two holes. The genus is
 -- found (not given), 2g + b - 1 forms, the zeros of the chosen handle form lie on the rims (with one
 -- boundary every closed form has flux 0 through it, so its normal derivative changes sign along the rim),
--- and the paper's patch decomposition: one cylinder whose top and bottom sides are partly the rim (free)
--- and partly glued to each other across the level curve that leaves the rim at its zeros (docs/param.md
+-- and the paper's patch decomposition: one cylinder whose top and bottom sides are partly the rims (free)
+-- and partly glued to each other across the level curves that leave the rims at their zeros (docs/param.md
 -- "Genus >= 1 with boundaries"). The domain view shows the rectangle, its seams and the rim zeros.
 --   pointshell scripts/206_torus_with_holes.lua
 for holes = 1, 2 do

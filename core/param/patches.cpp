@@ -62,30 +62,36 @@ struct Form {
 
 // Every combination of the forms with coefficients in {-1, 0, 1} (up to sign), ranked by the variance of
 // log |ω| with the weakest 2 % (the zeros' neighbourhoods) left out, most uniform first; the first `keep`.
+// Variance of log |ω| over the points with the weakest 2 % (the zeros' neighbourhoods) left out.
+double log_variance(const Points& w) {
+  const std::size_t n = w.size();
+  std::vector<double> sorted(n);
+  for (std::size_t i = 0; i < n; ++i) sorted[i] = std::log(w[i].norm() + 1e-300);
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t from = n / 50;
+  double mean = 0, var = 0;
+  for (std::size_t i = from; i < n; ++i) mean += sorted[i];
+  mean /= double(n - from);
+  for (std::size_t i = from; i < n; ++i) var += (sorted[i] - mean) * (sorted[i] - mean);
+  return var / double(n - from);
+}
+
 std::vector<std::vector<int>> uniform_integer_combinations(const std::vector<Points>& forms, std::size_t keep) {
   const int g2 = int(forms.size());
   const std::size_t n = forms.empty() ? 0 : forms[0].size();
   std::vector<std::pair<double, std::vector<int>>> scored;
   std::vector<int> c(std::size_t(g2), -1);
-  std::vector<double> logs(n);
+  Points w(n);
   for (;;) {
     int first = 0;
     while (first < g2 && c[std::size_t(first)] == 0) ++first;
     if (first < g2 && c[std::size_t(first)] > 0) {
       for (std::size_t i = 0; i < n; ++i) {
-        Vec3 w = Vec3::Zero();
+        w[i] = Vec3::Zero();
         for (int j = 0; j < g2; ++j)
-          if (c[std::size_t(j)]) w += double(c[std::size_t(j)]) * forms[std::size_t(j)][i];
-        logs[i] = std::log(w.norm() + 1e-300);
+          if (c[std::size_t(j)]) w[i] += double(c[std::size_t(j)]) * forms[std::size_t(j)][i];
       }
-      std::vector<double> sorted = logs;
-      std::sort(sorted.begin(), sorted.end());
-      const std::size_t from = n / 50;
-      double mean = 0, var = 0;
-      for (std::size_t i = from; i < n; ++i) mean += sorted[i];
-      mean /= double(n - from);
-      for (std::size_t i = from; i < n; ++i) var += (sorted[i] - mean) * (sorted[i] - mean);
-      scored.push_back({var / double(n - from), c});
+      scored.push_back({log_variance(w), c});
     }
     int j = 0;
     while (j < g2 && c[std::size_t(j)] == 1) c[std::size_t(j++)] = -1;
@@ -958,11 +964,11 @@ void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& 
       handle_f[std::size_t(k)] += double(c) * hb.functions[std::size_t(j)];
       for (std::size_t i = 0; i < n; ++i) handle[std::size_t(k)][i] += double(c) * hb.forms[std::size_t(j)][i];
     }
-  std::vector<double> d = options.boundary;
-  require(d.empty() || int(d.size()) == b - 1, "parameterization: a surface with " + std::to_string(b) +
-                                                   " boundaries takes " + std::to_string(b - 1) +
-                                                   " boundary-form coefficients after the handle ones");
-  d.resize(std::size_t(b - 1), 0.0);
+  std::vector<double> d0 = options.boundary;
+  require(d0.empty() || int(d0.size()) == b - 1, "parameterization: a surface with " + std::to_string(b) +
+                                                     " boundaries takes " + std::to_string(b - 1) +
+                                                     " boundary-form coefficients after the handle ones");
+  d0.resize(std::size_t(b - 1), 0.0);
   std::vector<std::vector<int>> candidates;
   if (!options.form.empty()) {
     require(int(options.form.size()) == g2, "parameterization: a genus-" + std::to_string(g) + " surface needs " +
@@ -974,6 +980,30 @@ void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& 
   } else {
     candidates = uniform_integer_combinations(handle, 6);
   }
+  // The boundary coefficients are the given ones (default 0). Searched over {0, ±0.5} per rim and ranked by
+  // the uniformity of |ω|, they helped on 3 of 7 two-hole tori and hurt on 4 (mean σ1/σ2 1.0342 → 1.0978 on
+  // one): not a default (docs/param.md).
+  struct Choice {
+    std::vector<int> c;
+    std::vector<double> d;
+  };
+  // θ2 = Σ c_k h_k + Σ d_l f_l and its gradient ω2.
+  auto combined = [&](const std::vector<int>& c, const std::vector<double>& d, Eigen::VectorXd& F, Points& w2) {
+    F = Eigen::VectorXd::Zero(Eigen::Index(n));
+    w2.assign(n, Vec3::Zero());
+    for (int k = 0; k < g2; ++k) {
+      if (!c[std::size_t(k)]) continue;
+      F += double(c[std::size_t(k)]) * handle_f[std::size_t(k)];
+      for (std::size_t i = 0; i < n; ++i) w2[i] += double(c[std::size_t(k)]) * handle[std::size_t(k)][i];
+    }
+    for (int l = 0; l + 1 < b; ++l) {
+      if (d[std::size_t(l)] == 0) continue;
+      F += d[std::size_t(l)] * hb.boundary_functions[std::size_t(l)];
+      for (std::size_t i = 0; i < n; ++i) w2[i] += d[std::size_t(l)] * hb.boundary_forms[std::size_t(l)][i];
+    }
+  };
+  std::vector<Choice> choices;
+  for (const auto& c : candidates) choices.push_back({c, d0});
 
   // θ1 = ∫ω1 needs the surface cut along every homology loop, and with b >= 2 also from each rim l >= 1 to
   // rim 0: ω1 = −*∇θ2 has the flux of θ2 through rim l as its period around it, which no closed loop's cut
@@ -1015,6 +1045,7 @@ void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& 
 
   struct Candidate {
     std::vector<int> c;
+    std::vector<double> d;
     Eigen::VectorXd F;
     Points w1, w2;
     ZeroPoints zeros;
@@ -1023,23 +1054,61 @@ void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& 
     Integral I;
     double residual = std::numeric_limits<double>::infinity();
   };
-  Candidate best;
   std::string failures;
-  for (const auto& c : candidates) {
-    Candidate f;
-    f.c = c;
-    f.F = Eigen::VectorXd::Zero(Eigen::Index(n));
-    f.w2.assign(n, Vec3::Zero());
+  // The decomposition of one candidate into `out`; throws (naming the piece) when a piece is not a cylinder
+  // or a seam cannot be measured: then the next candidate is tried.
+  auto finish = [&](const Candidate& best) {
+    LevelForm level;
+    level.F = best.F;
+    level.circular = true;
+    level.w1 = best.w1;
+    level.w2 = best.w2;
+    level.T1 = best.I.theta;
+    level.p1 = best.I.periods;
+    for (int j = 0; j < nl; ++j) {
+      int c2 = 0;
+      for (int k = 0; k < g2; ++k) c2 += best.c[std::size_t(k)] * hb.symplectic(k, j);
+      level.c2.push_back(double(c2));
+    }
+    for (int l = 1; l < b; ++l) level.c2.push_back(0.0);  // the rim-to-rim path cuts: θ2 is single valued there
+    for (const ZeroPoint& z : best.zeros.zeros) level.zeros.push_back(z.point);
+    level.rim_zeros = best.zeros.boundary_points;
+    level.levels = best.levels;
+    level.rim = rim_of;
+    level.loops = loops;
+    level.partial = best.partial;
+    const double sigma = cut_into_cylinders(cloud, grad, cuts, level, options, out);
+    // Periods of ω = ω1 + iω2: on the canonical loops a_k, b_k (line integrals along the traced loops), then
+    // around rims 1 .. b − 1.
+    out.periods.clear();
     for (int k = 0; k < g2; ++k) {
-      if (!c[std::size_t(k)]) continue;
-      f.F += double(c[std::size_t(k)]) * handle_f[std::size_t(k)];
-      for (std::size_t i = 0; i < n; ++i) f.w2[i] += double(c[std::size_t(k)]) * handle[std::size_t(k)][i];
+      double p1 = 0, p2 = 0;
+      for (int j = 0; j < nl; ++j) {
+        const int c = hb.symplectic(k, j);
+        if (!c) continue;
+        p1 += c * loop_integral(hb.loops[std::size_t(j)].nearest, x, best.w1);
+        p2 += c * loop_integral(hb.loops[std::size_t(j)].nearest, x, best.w2);
+      }
+      out.periods.push_back({sigma * p1, sigma * p2});
     }
-    for (int l = 0; l + 1 < b; ++l) {
-      if (d[std::size_t(l)] == 0) continue;
-      f.F += d[std::size_t(l)] * hb.boundary_functions[std::size_t(l)];
-      for (std::size_t i = 0; i < n; ++i) f.w2[i] += d[std::size_t(l)] * hb.boundary_forms[std::size_t(l)][i];
-    }
+    for (int l = 1; l < b; ++l)
+      out.periods.push_back({sigma * loop_integral(loops[std::size_t(l)], x, best.w1),
+                             sigma * loop_integral(loops[std::size_t(l)], x, best.w2)});
+    out.basis = holomorphic_basis(hb);
+    out.combination.clear();  // ω2 = ∇θ2 = σ (Σ c_k ω_k + Σ d_l ∇f_l): handle coefficients, then boundary ones
+    for (int c : best.c) out.combination.push_back(sigma * c);
+    for (double v : best.d) out.combination.push_back(sigma * v);
+    timer.set_extra(std::to_string(out.patches.size()) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
+                    std::to_string(level.levels.size()) + " critical levels, " + std::to_string(level.rim_zeros.size()) +
+                    " rim zeros");
+  };
+  std::vector<Candidate> rest;  // integrated, but with a residual above max_residual: tried last, best first
+  bool any_zeros = false;
+  for (const auto& ch : choices) {
+    Candidate f;
+    f.c = ch.c;
+    f.d = ch.d;
+    combined(f.c, f.d, f.F, f.w2);
     try {
       f.zeros = find_zeros(cloud, f.w2, 2 * g - 2 + b);
     } catch (const Error& e) {
@@ -1084,63 +1153,39 @@ void decompose_with_boundaries(const pointcloud::Cloud& cloud, const Laplacian& 
                 std::to_string(f.zeros.on_boundary) + " on the rims, " + std::to_string(f.levels.size()) +
                 " critical levels, smallest gap " + std::to_string(gap) + ", integration residual " +
                 std::to_string(f.residual) + " spacing·|ω|");
-    const bool good = f.residual < options.max_residual;
-    if (f.residual < best.residual) best = std::move(f);
-    if (good) break;
+    any_zeros = true;
+    if (f.residual < options.max_residual) {
+      try {
+        finish(f);
+        return;
+      } catch (const Error& e) {
+        failures += std::string("; ") + e.what();
+        continue;
+      }
+    }
+    rest.push_back(std::move(f));
   }
-  if (best.c.empty())
+  std::sort(rest.begin(), rest.end(), [](const Candidate& a, const Candidate& b) { return a.residual < b.residual; });
+  for (const Candidate& f : rest) {
+    if (f.residual > options.fail_residual) break;
+    try {
+      finish(f);
+      return;
+    } catch (const Error& e) {
+      failures += std::string("; ") + e.what();
+    }
+  }
+  if (!any_zeros)
     throw Error("patches: no combination of the handle forms has the " + std::to_string(2 * g - 2 + b) +
                 " zeros (2g - 2 + b, rim zeros counting one half) a genus-" + std::to_string(g) + " surface with " +
                 std::to_string(b) + " boundaries requires, with critical levels at least " +
                 std::to_string(options.min_gap) + " of the period apart" + failures);
-  if (best.residual > options.fail_residual)
+  if (!rest.empty() && rest.front().residual > options.fail_residual)
     throw Error("patches: every candidate 1-form integrates with an rms residual of at least " +
-                std::to_string(best.residual) + " spacing·|ω| (bound " + std::to_string(options.fail_residual) +
-                "): the harmonic forms are not co-closed; resample more densely or use fewer operator neighbours");
-
-  LevelForm level;
-  level.F = best.F;
-  level.circular = true;
-  level.w1 = best.w1;
-  level.w2 = best.w2;
-  level.T1 = best.I.theta;
-  level.p1 = best.I.periods;
-  for (int j = 0; j < nl; ++j) {
-    int c2 = 0;
-    for (int k = 0; k < g2; ++k) c2 += best.c[std::size_t(k)] * hb.symplectic(k, j);
-    level.c2.push_back(double(c2));
-  }
-  for (int l = 1; l < b; ++l) level.c2.push_back(0.0);  // the rim-to-rim path cuts: θ2 is single valued there
-  for (const ZeroPoint& z : best.zeros.zeros) level.zeros.push_back(z.point);
-  level.rim_zeros = best.zeros.boundary_points;
-  level.levels = best.levels;
-  level.rim = rim_of;
-  level.loops = loops;
-  level.partial = best.partial;
-  const double sigma = cut_into_cylinders(cloud, grad, cuts, level, options, out);
-  // Periods of ω = ω1 + iω2: on the canonical loops a_k, b_k (line integrals along the traced loops), then
-  // around rims 1 .. b − 1.
-  out.periods.clear();
-  for (int k = 0; k < g2; ++k) {
-    double p1 = 0, p2 = 0;
-    for (int j = 0; j < nl; ++j) {
-      const int c = hb.symplectic(k, j);
-      if (!c) continue;
-      p1 += c * loop_integral(hb.loops[std::size_t(j)].nearest, x, best.w1);
-      p2 += c * loop_integral(hb.loops[std::size_t(j)].nearest, x, best.w2);
-    }
-    out.periods.push_back({sigma * p1, sigma * p2});
-  }
-  for (int l = 1; l < b; ++l)
-    out.periods.push_back({sigma * loop_integral(loops[std::size_t(l)], x, best.w1),
-                           sigma * loop_integral(loops[std::size_t(l)], x, best.w2)});
-  out.basis = holomorphic_basis(hb);
-  out.combination.clear();  // ω2 = ∇θ2 = σ (Σ c_k ω_k + Σ d_l ∇f_l): handle coefficients, then boundary ones
-  for (int c : best.c) out.combination.push_back(sigma * c);
-  for (double v : d) out.combination.push_back(sigma * v);
-  timer.set_extra(std::to_string(out.patches.size()) + " cylinders, " + std::to_string(out.seams.size()) + " seams, " +
-                  std::to_string(level.levels.size()) + " critical levels, " + std::to_string(level.rim_zeros.size()) +
-                  " rim zeros");
+                std::to_string(rest.front().residual) + " spacing·|ω| (bound " + std::to_string(options.fail_residual) +
+                "): the harmonic forms are not co-closed; resample more densely or use fewer operator neighbours" +
+                failures);
+  throw Error("patches: no candidate 1-form decomposes into cylinders" + failures);
 }
 
 }  // namespace ps::param

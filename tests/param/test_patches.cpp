@@ -380,7 +380,7 @@ TEST(RimPatches, TorusWithTwoHoles) {
   auto p = param::parameterize(c);
   // The most uniform handle form: no interior zero, two on each rim; both rims on the one critical level.
   expect_rim_cylinders(c, p, {1, 2, 0, 4, 1});
-  EXPECT_LT(p.distortion_mean, 1.05);
+  EXPECT_LT(p.distortion_mean, 1.05);  // measured 1.0246
 }
 
 // A sphere with 3 holes (genus 0, b = 3): the most uniform combination of the boundary forms put the zero
