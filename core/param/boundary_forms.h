@@ -4,9 +4,12 @@
 // combination ω1 = Σ c_k ∇f_k (default: the most uniform conformal factor), ω2 = *ω1, θ1 = Σ c_k f_k
 // (single valued: every boundary form is exact), and θ2 = ∫ ω2 by least squares with one unknown period
 // per boundary loop, the cuts placed where a spanning-tree integral disagrees by a period (integrate.h).
-// The combined form has 2g - 2 + b = b - 2 zeros (saddles of θ1, found by index).
-// The result is one chart with slits along the tree's cuts, not yet the paper's patch decomposition
-// (integral curves through the zeros, param-topology); θ2 jumps by the loop periods across the slits.
+// The combined form has 2g - 2 + b = b - 2 zeros (saddles of θ1, found by index). Without given
+// coefficients the most uniform combination is kept only if those zeros are all found and none sits at a
+// level within 5 % of the range of a rim's value or another zero's (a thin cylinder); otherwise the splits
+// of the rims into two groups at 0 and 1 are tried (a unit sphere with 3 holes: the most uniform put the
+// zero next to a rim). The result is one chart with slits along the path cuts; θ2 jumps by the loop periods
+// across them. core/param/patches.h cuts it into the paper's cylinders.
 #include <string>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #pragma once
-// The paper's patch decomposition (§3.2 "From 1-form to parameters", steps 1-4), for closed genus g >= 2
-// and for genus 0 with b >= 3 boundaries (the opened bunny).
+// The paper's patch decomposition (§3.2 "From 1-form to parameters", steps 1-4), for closed genus g >= 2,
+// for genus 0 with b >= 3 boundaries (the opened bunny) and for genus g >= 1 with boundaries (a torus with
+// holes: rims that carry zeros of the form are free parts of the cylinders' level sides).
 //
 //  1. Choose a holomorphic 1-form ω = (ω1, ω2 = *ω1) and locate its zeros (2g − 2, core/param/zeros.h).
 //  2. Integral curves of ω1 through the zeros slice the surface into cylinders.
