@@ -130,3 +130,27 @@ TEST(Genus0Shell, TorusWithHolesDiscretizes) {
     EXPECT_LT(d.fit.max, 0.4);
   }
 }
+
+// The double torus with a hole (4 cylinders, 21 seams, 2 zeros inside and 2 on the rim) through the shell.
+TEST(Genus0Shell, DoubleTorusWithAHoleDiscretizes) {
+  const pointcloud::Cloud dt = pointcloud::shapes::double_torus(1.0, 0.3, {10000, 1});
+  std::size_t far = 0;
+  for (std::size_t i = 0; i < dt.size(); ++i)
+    if (dt.position(i).x() > dt.position(far).x()) far = i;
+  const pointcloud::Cloud c = dt.cut_hole(dt.position(far), 0.2);
+  const param::Parameterization p = param::parameterize(c);
+  ASSERT_EQ(p.genus, 2);
+  ASSERT_EQ(p.boundaries, 1);
+  shell::DiscretizationOptions o;
+  o.target_nodes = 800;
+  const shell::Discretization d = shell::discretize(c, p, o);
+  double worst = 0;
+  for (const auto& sv : d.cloud_points) worst = std::max(worst, std::abs(sv.N.sum() - 1));
+  std::printf("nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", d.node_count(), d.fit.rms,
+              d.fit.relative_rms, d.fit.max, d.fit.worst_point);
+  EXPECT_LT(worst, 1e-8);
+  // Measured: 801 nodes, rms 0.08 % of the diagonal, largest error 0.116 (tube radius 0.3).
+  EXPECT_GT(d.node_count(), 600);
+  EXPECT_LT(d.fit.relative_rms, 0.003);
+  EXPECT_LT(d.fit.max, 0.2);
+}
