@@ -18,6 +18,25 @@
 
 using namespace ps;
 
+namespace {
+
+// Discretizes (c, p) at about `nodes` nodes, prints the reference fit and checks the partition of unity at
+// every cloud point (each point is covered by the supports, across the seams too).
+shell::Discretization discretize_covered(const pointcloud::Cloud& c, const param::Parameterization& p, int nodes,
+                                         const std::string& label) {
+  shell::DiscretizationOptions o;
+  o.target_nodes = nodes;
+  shell::Discretization d = shell::discretize(c, p, o);
+  double worst = 0;
+  for (const auto& sv : d.cloud_points) worst = std::max(worst, std::abs(sv.N.sum() - 1));
+  std::printf("%s: nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", label.c_str(), d.node_count(),
+              d.fit.rms, d.fit.relative_rms, d.fit.max, d.fit.worst_point);
+  EXPECT_LT(worst, 1e-8) << label;
+  return d;
+}
+
+}  // namespace
+
 TEST(Genus0Shell, OpenedBunnyHasNoFold) {
   double size = 0;
   const pointcloud::Cloud c = test::opened_bunny(&size);
@@ -88,14 +107,7 @@ TEST(Genus0Shell, DoubleTorusAt1600Nodes) {
   const pointcloud::Cloud c = pointcloud::shapes::double_torus(1.0, 0.3, sm);
   const param::Parameterization p = param::parameterize(c);
   ASSERT_EQ(p.genus, 2);
-  shell::DiscretizationOptions o;
-  o.target_nodes = 1600;
-  const shell::Discretization d = shell::discretize(c, p, o);
-  double worst = 0;
-  for (const auto& sv : d.cloud_points) worst = std::max(worst, std::abs(sv.N.sum() - 1));
-  std::printf("nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", d.node_count(), d.fit.rms,
-              d.fit.relative_rms, d.fit.max, d.fit.worst_point);
-  EXPECT_LT(worst, 1e-8);
+  const shell::Discretization d = discretize_covered(c, p, 1600, "double torus");
   // Measured: 1,563 nodes, rms 0.056 % of the diagonal, largest error 0.14 (near the end of a top-seam
   // interval of the big cylinder). With the corner search composing seams far from their intervals:
   // rms 0.15 %, largest 0.4 (nodes of the far handle at the slice/bottom corner).
@@ -116,14 +128,7 @@ TEST(Genus0Shell, TorusWithHolesDiscretizes) {
     const param::Parameterization p = param::parameterize(c);
     ASSERT_EQ(p.genus, 1);
     ASSERT_EQ(p.boundaries, holes);
-    shell::DiscretizationOptions o;
-    o.target_nodes = 500;
-    const shell::Discretization d = shell::discretize(c, p, o);
-    double worst = 0;
-    for (const auto& sv : d.cloud_points) worst = std::max(worst, std::abs(sv.N.sum() - 1));
-    std::printf("%d hole(s): nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", holes, d.node_count(),
-                d.fit.rms, d.fit.relative_rms, d.fit.max, d.fit.worst_point);
-    EXPECT_LT(worst, 1e-8);
+    const shell::Discretization d = discretize_covered(c, p, 500, std::to_string(holes) + " hole(s)");
     EXPECT_GT(d.node_count(), 400);
     // Measured: 501 / 465 nodes, rms 0.11 % / 0.13 % of the diagonal, largest error 0.23 (the tube radius is 1).
     EXPECT_LT(d.fit.relative_rms, 0.005);
@@ -141,14 +146,7 @@ TEST(Genus0Shell, DoubleTorusWithAHoleDiscretizes) {
   const param::Parameterization p = param::parameterize(c);
   ASSERT_EQ(p.genus, 2);
   ASSERT_EQ(p.boundaries, 1);
-  shell::DiscretizationOptions o;
-  o.target_nodes = 800;
-  const shell::Discretization d = shell::discretize(c, p, o);
-  double worst = 0;
-  for (const auto& sv : d.cloud_points) worst = std::max(worst, std::abs(sv.N.sum() - 1));
-  std::printf("nodes %d, fit rms %.3g (relative %.3g), max %.3g at point %d\n", d.node_count(), d.fit.rms,
-              d.fit.relative_rms, d.fit.max, d.fit.worst_point);
-  EXPECT_LT(worst, 1e-8);
+  const shell::Discretization d = discretize_covered(c, p, 800, "double torus with a hole");
   // Measured: 801 nodes, rms 0.08 % of the diagonal, largest error 0.116 (tube radius 0.3).
   EXPECT_GT(d.node_count(), 600);
   EXPECT_LT(d.fit.relative_rms, 0.003);
