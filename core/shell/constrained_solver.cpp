@@ -31,6 +31,11 @@ struct Factor {
   std::vector<int> outer, inner;  // pattern of the last analysed matrix
   int analyses = 0;
 
+  // CHOLMOD prints "matrix not positive definite" on stdout when compute() tries LLᵀ on a matrix that is not
+  // (the expected path to LU: an indefinite KKT or tangent); the fallback is the answer, not a warning for
+  // the user, and stdout is the script's.
+  Factor() { chol.cholmod().print = 0; }
+
   bool same_pattern(const Sparse& A) const {
     return std::size_t(A.cols()) + 1 == outer.size() && std::size_t(A.nonZeros()) == inner.size() &&
            std::equal(outer.begin(), outer.end(), A.outerIndexPtr()) &&

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 
 #include "core/common/error.h"
@@ -135,9 +136,15 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
     cached_dt_ = dt;
     cached_integrator_ = integ;
   }
+  // %.3g: a residual of 3e-7 (Newton stalled at the roundoff of f_int) printed "0.000000" with to_string.
+  auto g3 = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return std::string(b);
+  };
   auto fail = [&](const std::string& why, double residual) {
     return Error("step " + std::to_string(s.step + 1) + " at t = " + std::to_string(t1) + ": " + why +
-                 " (residual " + std::to_string(residual) + "); the state of step " + std::to_string(s.step) +
+                 " (relative residual " + g3(residual) + "); the state of step " + std::to_string(s.step) +
                  " at t = " + std::to_string(s.time) + " is kept (a later run resumes from it): try a smaller dt" +
                  " or more damping");
   };
@@ -219,7 +226,7 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
       if (!std::isfinite(rel)) throw fail("the residual is not finite (the model has diverged)", rel);
       const double increment = (u - un).norm();
       log::detail("shell: step " + std::to_string(s.step + 1) + " Newton " + std::to_string(it) + " residual " +
-                  std::to_string(rel) + " correction " + std::to_string(correction / std::max(increment, 1e-300)));
+                  g3(rel) + " correction " + g3(correction / std::max(increment, 1e-300)) + " of the increment");
       // The error estimate: the correction itself for a quadratically converging (fresh) Newton, ρ/(1 − ρ) times
       // it when a kept tangent converges linearly at ρ ≥ ½ (never looser than the plain correction test).
       const double error = rate >= 1 ? HUGE_VAL : correction * std::max(1.0, rate / (1 - rate));

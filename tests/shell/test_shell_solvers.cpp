@@ -13,6 +13,7 @@
 
 #include "core/common/log.h"
 
+#include "core/shell/constrained_solver.h"
 #include "core/shell/shell.h"
 #include "tests/shell/cantilever_plate.h"
 #include "tests/shell/shell_options.h"
@@ -222,4 +223,25 @@ TEST(ShellSolvers, NonFiniteNonlinearStateStopsTheRun) {
   }
   EXPECT_NEAR(s.time(), 0.010, 1e-12);
   EXPECT_TRUE(s.nodal_displacements().allFinite());
+}
+
+// A symmetric matrix that is not positive definite (a KKT or indefinite tangent: the solver tries CHOLMOD's
+// LLᵀ, then LU) is solved exactly, and CHOLMOD's "matrix not positive definite" no longer lands on stdout, the
+// script's (the real-model sweep printed it six times into three_peaks.off's table row).
+TEST(ShellSolvers, IndefiniteSymmetricFallsBackToLuSilently) {
+  Eigen::SparseMatrix<double> A(3, 3);
+  A.insert(0, 0) = 2;
+  A.insert(1, 1) = -1;
+  A.insert(2, 2) = 3;
+  A.insert(0, 2) = 1;
+  A.insert(2, 0) = 1;
+  A.makeCompressed();
+  ConstrainedSolver solver;
+  ::testing::internal::CaptureStdout();
+  solver.factorize(A, true, "test");
+  const Eigen::VectorXd x = solver.solve(Eigen::Vector3d(1, 2, 3));
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out, "");
+  EXPECT_NEAR((A * x - Eigen::Vector3d(1, 2, 3)).norm(), 0, 1e-12);
+  EXPECT_NEAR(x[1], -2, 1e-12);
 }
