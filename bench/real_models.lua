@@ -5,7 +5,8 @@
 -- paper's Fig. 4 bunny). Every stage runs under pcall so one failure does not hide the next model; a crash or
 -- hang shows as a missing row (run each model in its own process: docs/real-models.md).
 --   pointshell bench/real_models.lua <meshes dir> <out dir> <model>[:<variant>] ...
---   variants: raw (default: the vertices as they are), hole1, hole3 (holes cut at extreme points);
+--   variants: raw (default: the vertices as they are), hole1, hole3 (holes cut at extreme points), fig4 (the
+--   paper's bunny opening, scripts/lib/fig4.lua);
 --   a third field is the Laplacian's k (nefertiti::15: the error for 299 points asks for a smaller k)
 -- Prints one markdown table row per model/variant (columns: docs/real-models.md) and a "detail" line per stage.
 local dir, out = ps.args[1], ps.args[2]
@@ -29,7 +30,8 @@ local function farthest(c, q)
 end
 
 -- Holes at extreme points: the first at the point farthest from the centre, the second farthest from it, the
--- third farthest from both (sum of distances), radius 0.04 of the diagonal (the bunny's ear-tip radius, fig4.lua).
+-- third farthest from the nearer of those two, radius 0.04 of the diagonal (the bunny's ear-tip
+-- radius, fig4.lua) and at least 5 point spacings.
 local function open_holes(c, n)
   local size, b = size_of(c)
   local centre = {(b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2, (b.min[3] + b.max[3]) / 2}
@@ -42,7 +44,7 @@ local function open_holes(c, n)
     if d > bd then best, bd = i, d end
   end
   local p3 = c:position(best)
-  local r = 0.04 * size
+  local r = math.max(0.04 * size, 5 * c:spacing())  -- at least 5 spacings: a smaller hole is a sampling gap
   local o = c:cut_hole(p1, r)
   if n >= 3 then o = o:cut_hole(p2, r):cut_hole(p3, r) end
   return o
@@ -63,7 +65,13 @@ local function run(spec)
   local tag = name .. (variant ~= "raw" and ("_" .. variant) or "") .. (k ~= "" and ("_k" .. k) or "")
   local row = {model = name, variant = variant .. (k ~= "" and (", k = " .. k) or "")}
   local c = ps.load(dir .. "/" .. name .. ".off")
-  if variant == "hole1" then c = open_holes(c, 1) elseif variant == "hole3" then c = open_holes(c, 3) end
+  if variant == "hole1" then
+    c = open_holes(c, 1)
+  elseif variant == "hole3" then
+    c = open_holes(c, 3)
+  elseif variant == "fig4" then  -- the paper's bunny opening (ear tips and bottom), scripts/lib/fig4.lua
+    c = dofile((arg[0]:match("^(.*)/") or ".") .. "/../scripts/lib/fig4.lua")(c)
+  end
   row.points = c:count()
   local size = size_of(c)
   local ok, loops = pcall(function() return c:boundaries() end)

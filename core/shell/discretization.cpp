@@ -151,9 +151,10 @@ std::vector<Node> place_nodes(const Quadtree& tree, const param::Parameterizatio
     // across that side to (distance + margin).
     // The rule is at the scale of the leaves between the node and the side, not of the node's own leaf: a
     // coarse leaf at a free side next to finer ones (three_peaks.off at 400 nodes: a corner leaf of side 60
-    // beside leaves of 30) has its own node and the fine nodes 1.5 and 2.5 of their cells away, and a Gauss
-    // point near the side then saw two columns of nodes only (x² singular for the quadratic basis, the
-    // linear one collinear: "moment matrix singular" whatever eta or the node count).
+    // beside leaves of 30): of the fine nodes 2.5 and 3.5 of their cells from the side only the first was
+    // widened (within order + 1 = 3 of its cells), so a Gauss point of the coarse leaf near the side saw two
+    // columns of nodes (x² singular for the quadratic basis, the linear one collinear: "moment matrix
+    // singular" whatever eta or the node count).
     const Eigen::AlignedBox2d& domain = param.patches[std::size_t(cell.patch)].domain;
     for (int side = 0; side < 4; ++side) {
       const int ac = across_axis(side), al = along_axis(side);

@@ -176,9 +176,9 @@ TEST(ReferenceSurface, TooSparseACloudIsAClearError) {
 }
 
 // A column of coarse leaves at a free side beside finer leaves (three_peaks.off at 400 nodes: corner leaves of
-// 60 next to leaves of 30). The fine nodes 1.5 and 2.5 of their cells from the side
-// are more than order + 1 = 3 of their own cells away, so their supports were not widened, and a Gauss point
-// of the coarse leaf near the side saw two columns of nodes: "moment matrix singular" whatever eta. The
+// 60 next to leaves of 30). Of the fine nodes 2.5 and 3.5 of their cells from the side only the first was within
+// order + 1 = 3 of its own cells, so only it was widened, and a Gauss point of the coarse leaf near the side saw
+// two columns of nodes: "moment matrix singular" whatever eta. The
 // widening now reads the coarsest leaf between a node and the side; the quadratic basis is then complete
 // there (it reproduces x², y² and xy).
 TEST(ReferenceSurface, CoarseLeafBesideFinerOnesAtAFreeSide) {
