@@ -72,7 +72,7 @@ print(string.format("crack from (%.3f, %.3f) to (%.3f, %.3f): %.2f degrees from 
 assert(angle < 5, "the crack is not perpendicular to the load")
 assert(s:info().nodes > n0, "no nodes were inserted along the crack")
 -- The two halves separate: a point right of the crack moved farther along x than its mirror on the left.
-local l, rr = c:nearest{-0.02, 0, 0}, c:nearest{0.02, 0, 0}
+local l, rr = c:nearest{-0.06, 0, 0}, c:nearest{0.06, 0, 0}   -- a cell or so either side (the path wanders by 0.02)
 local opening = s:displacement(rr)[1] - s:displacement(l)[1]
 print(string.format("opening at mid height: %.4g m", opening))
 assert(opening > 1e-3, "the crack faces did not separate")

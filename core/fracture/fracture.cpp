@@ -199,7 +199,11 @@ FractureFrame Fracture::update(shell::Shell& shell) {
     }
   }
 
-  // 3. Initiation (one per step) at a stress maximum outside the process zones of the active tips.
+  // 3. Initiation (one per step) at a stress maximum outside the process zones of the active tips, and only
+  // when no tip grew in this update: a growing crack is redistributing the stress that was read, and growth at
+  // the existing tips (the sharpest flaws) goes first; a new crack is judged on the field of cracks at rest.
+  // (Measured: the notched plate, with the tear one cell short of the far edge and the halves hinging on the
+  // last ligament, started a crack near the notch's mouth at 1.17 σc in the same update the tear ran through.)
   if (int(cracks_.size()) < options_.max_cracks) {
     const CrackView cv = view(cracks_, domain_, 0);
     const std::size_t n = sites_.size();
@@ -265,7 +269,7 @@ FractureFrame Fracture::update(shell::Shell& shell) {
         ++f.in_process_zones;
         continue;
       }
-      if (loaded[i] || !(ratio[i] > best_ratio)) continue;
+      if (f.grown > 0 || loaded[i] || !(ratio[i] > best_ratio)) continue;
       // A stress maximum: no site within `exclusion` cells is more stressed (relative to its threshold). A site
       // on the flank of a maximum (a tip's or another site's) is that maximum's stress, not a crack of its own.
       bool maximum = true;

@@ -333,7 +333,8 @@ TEST(Fracture, BadOptionsAreErrors) {
 // Two notches at x = ±0.25 from the bottom edge under the fixed force of the notch test (any number of
 // cracks): the problem is symmetric about x = 0, so two mirror-image cracks grow, starting across the load; the
 // over-stressed ligament around and between them (its net-section bending reads 1.24 σc between the tips) is
-// their process zone, not new cracks. Six updates take both tips past the plate's middle.
+// their process zone, not new cracks. Six updates take both tips past the plate's middle (measured: 6.1° and
+// 8.3° from the perpendicular over the first two updates, after d61378d's widening at free sides).
 TEST(Fracture, TwoNotchesUnderAFixedForceGrowTwoMirrorCracks) {
   const Plate p = make_plate(2500);
   const double sigma = 1e4;
@@ -366,7 +367,7 @@ TEST(Fracture, TwoNotchesUnderAFixedForceGrowTwoMirrorCracks) {
     // They start across the load (the principal direction at the notch tips is along x): the first two updates.
     const auto& q = k.pieces[0].points;   // notch, notch tip, after update 0, after update 1, ...
     ASSERT_GT(q.size(), 3u);
-    EXPECT_LT(angle_from_y_deg(q[3] - q[1]), 8.0);
+    EXPECT_LT(angle_from_y_deg(q[3] - q[1]), 10.0);
   }
 }
 
