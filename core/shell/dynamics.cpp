@@ -180,7 +180,7 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
   } else {
     AssemblyResult& ar = assembly_;
     bool converged = false;
-    double rel = 0, correction = 0;
+    double rel = 0, correction = 0, previous_rel = HUGE_VAL;
     // Start from the constant-acceleration predictor: u + Δt v + Δt² a (backward Euler: u⁺ = u + Δt v + Δt² a⁺)
     // or u + Δt v + ½Δt² a (Newmark), a being the state's acceleration when it has one (every step leaves one; a
     // static solve does not), so a restored checkpoint continues exactly. On the default-scenario plate the residual left
@@ -230,10 +230,19 @@ StepReport Dynamics::step_impl(DynamicState& s, Loads& loads, double dt, Integra
       // The error estimate: the correction itself for a quadratically converging (fresh) Newton, ρ/(1 − ρ) times
       // it when a kept tangent converges linearly at ρ ≥ ½ (never looser than the plain correction test).
       const double error = rate >= 1 ? HUGE_VAL : correction * std::max(1.0, rate / (1 - rate));
-      if (it > 0 && (rel <= o_.tolerance || (rel <= std::sqrt(o_.tolerance) && error <= 100 * o_.tolerance * increment))) {
+      // At the roundoff floor itself: a step that starts at the static equilibrium under the same load
+      // (sphere966.off with a hole, after solve_static) has a roundoff increment too, so the test above never
+      // passes (relative residual 1.5e-7 … 9e-8, corrections 3e-10 against |u| 0.77, 25 iterations). Accepted
+      // when the residual has stopped falling (a converging Newton at least halves it) and the correction is
+      // below √ε of the displacement: nothing further can be gained.
+      const bool stalled = it > 1 && rel <= std::sqrt(o_.tolerance) && rel > 0.5 * previous_rel &&
+                           correction <= 1.5e-8 * u.norm();
+      if (it > 0 && (rel <= o_.tolerance || (rel <= std::sqrt(o_.tolerance) && error <= 100 * o_.tolerance * increment) ||
+                     stalled)) {
         converged = true;
         break;
       }
+      previous_rel = rel;
       if (it >= o_.max_iterations) break;
       // A kept tangent (reuse_tangent, modified Newton) serves while finishing the step with it is predicted to
       // cost less than a new tangent: at rate ρ the correction reaches the stopping size in

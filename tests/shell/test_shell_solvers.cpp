@@ -245,3 +245,35 @@ TEST(ShellSolvers, IndefiniteSymmetricFallsBackToLuSilently) {
   EXPECT_NEAR((A * x - Eigen::Vector3d(1, 2, 3)).norm(), 0, 1e-12);
   EXPECT_NEAR(x[1], -2, 1e-12);
 }
+
+// A dynamic step that starts at the static equilibrium under the same constant load (solve_static, then
+// run: the real-model sweep's sphere966 with a hole, whose residual floor is 3e-7) must converge at once.
+// Its residual sits at the roundoff of f_int, above tol, and its increment is roundoff too, so the
+// correction test relative to the increment never passed: "Newton did not converge in 25 iterations". The
+// plate's floor is below the default tol; tol = 1e-13 puts it above, as on that model (before: "Newton did not
+// converge in 25 iterations (relative residual 1.63e-09)"). A residual that stopped falling with a correction
+// below √ε of the displacement is now accepted.
+TEST(ShellSolvers, StepFromTheStaticEquilibriumConverges) {
+  Cantilever c;
+  const ShellOptions o = c.options(true, KktSolver::elimination, 120);
+  Shell s(*c.shape.cloud, c.shape.param, o);
+  // A band along the held edge fixed (not one row: that would be a hinge, a mechanism under the tip load).
+  std::vector<int> band;
+  for (std::size_t p = 0; p < c.shape.cloud->size(); ++p)
+    if (c.shape.cloud->position(p).x() < -0.42) band.push_back(int(p));
+  s.fix(band, "xyz");
+  s.force(c.corners, Vec3(0, 0, -2));
+  s.solve_static({});
+  ASSERT_GT(max_abs(s.state().u), 1e-4);
+  DynamicsOptions d;
+  d.damping_mass = o.damping_mass;
+  d.tolerance = 1e-13;
+  Constraints cons;
+  cons.fix(s.discretization().at_points(band), "xyz");
+  Dynamics dyn(s.assembler(), cons.reduce(s.assembler().dofs()).G, ConstraintMethod::lagrange, 1, d);
+  DynamicState st = s.state();
+  const Eigen::VectorXd u0 = st.u;
+  const StepReport r = dyn.step(st, s.loads(), 0.005, Integrator::backward_euler);
+  EXPECT_LE(r.iterations, 4);
+  EXPECT_LT(max_abs(st.u - u0), 1e-7 * max_abs(u0));
+}
