@@ -195,7 +195,7 @@ TEST(ReferenceSurface, CoarseLeafBesideFinerOnesAtAFreeSide) {
   ASSERT_EQ(tree.leaf_count(), 4 + 12 * 4);
   const Discretization d = rediscretize(*s.cloud, s.param, options(16), tree);
   EXPECT_LT(d.fit.max, 1e-8);  // a plane: the fit is exact (to roundoff) wherever the basis is complete
-  for (const Vec2 t : {Vec2(-0.49, -0.49), Vec2(-0.49, -0.3), Vec2(-0.3, -0.49), Vec2(-0.45, -0.4)}) {
+  for (const Vec2& t : {Vec2(-0.49, -0.49), Vec2(-0.49, -0.3), Vec2(-0.3, -0.49), Vec2(-0.45, -0.4)}) {
     const ShapeValues v = d.shape_functions.evaluate(0, t, 0);
     double xx = 0, xy = 0, yy = 0;
     for (int k = 0; k < v.size(); ++k) {
