@@ -289,16 +289,28 @@ void ShapeFunctions::collect(int patch, const Vec2& theta, std::vector<SupportNo
       // width of m2's interval (the 10,000-point double torus at 1,600 nodes: a point at the corner of the
       // big cylinder's slice and bottom saw nodes of the far handle through a bottom interval 3 away from
       // it, reference fit error 0.4).
+      // The slack of a support half width applies only at an interval end that is the side's end (the
+      // corner, where the path to a diagonal image may pass the side line beyond it); an interval that ends
+      // inside the side (at a zero of the form, where the side's next interval is glued elsewhere) holds the
+      // crossing strictly, as crosses_glued_part does for the direct images. Measured on the 10,000-point
+      // double torus at 1,617 nodes: a point 0.31 (θ) right of a zero on the big cylinder's top side saw a
+      // node of the left handle's slice through the interval left of the zero (its path crossed the side
+      // 0.33 past that interval's end, within the 0.35 half width), 1.07 away in space: fit error 0.078 there.
       const int ac = across_axis(m.side), al = along_axis(m.side);
       const double line = side_line(domain, m.side);
       const double s2 = there[along_axis(m2.side)];
+      const double tol_m = 1e-9 * (domain.sizes().maxCoeff() + 1.0), tol_q = 1e-9 * (q.sizes().maxCoeff() + 1.0);
+      const bool m_lo_corner = m.lo <= domain.min()[al] + tol_m, m_hi_corner = m.hi >= domain.max()[al] - tol_m;
+      const int al2 = along_axis(m2.side);
+      const bool m2_lo_corner = m2.lo <= q.min()[al2] + tol_q, m2_hi_corner = m2.hi >= q.max()[al2] - tol_q;
       for (std::size_t k = before; k < out.size();) {
         const Vec2& image = out[k].theta;
         const double den = image[ac] - theta[ac];
         const double t = std::abs(den) < 1e-300 ? 0.0 : std::clamp((line - theta[ac]) / den, 0.0, 1.0);
         const double s = theta[al] + t * (image[al] - theta[al]);
         const double reach = out[k].half_width.maxCoeff();
-        if (s < m.lo - reach || s > m.hi + reach || s2 < m2.lo - reach || s2 > m2.hi + reach)
+        if (s < m.lo - (m_lo_corner ? reach : tol_m) || s > m.hi + (m_hi_corner ? reach : tol_m) ||
+            s2 < m2.lo - (m2_lo_corner ? reach : tol_q) || s2 > m2.hi + (m2_hi_corner ? reach : tol_q))
           out.erase(out.begin() + long(k));
         else
           ++k;
