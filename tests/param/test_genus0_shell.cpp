@@ -108,11 +108,13 @@ TEST(Genus0Shell, DoubleTorusAt1600Nodes) {
   const param::Parameterization p = param::parameterize(c);
   ASSERT_EQ(p.genus, 2);
   const shell::Discretization d = discretize_covered(c, p, 1600, "double torus");
-  // Measured: 1,563 nodes, rms 0.056 % of the diagonal, largest error 0.14 (near the end of a top-seam
-  // interval of the big cylinder). With the corner search composing seams far from their intervals:
-  // rms 0.15 %, largest 0.4 (nodes of the far handle at the slice/bottom corner).
+  // Measured: 1,617 nodes, rms 0.026 % of the diagonal, largest error 0.043 (at a zero, where λ is
+  // singular). 0.078 while the diagonal images could cross a side up to a support half width past an
+  // interval that ends at a zero (a node of the far handle 1.07 away in space, 0.31 right of a zero on the
+  // big cylinder's top side; 0.14 in session 3 before the seam runs were split at side ends). With the corner
+  // search composing seams far from their intervals: rms 0.15 %, largest 0.4.
   EXPECT_LT(d.fit.relative_rms, 0.002);
-  EXPECT_LT(d.fit.max, 0.3);
+  EXPECT_LT(d.fit.max, 0.06);
   EXPECT_GT(d.node_count(), 1400);
 }
 
