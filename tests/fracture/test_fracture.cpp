@@ -11,6 +11,7 @@
 #include "core/fracture/fracture.h"
 #include "core/fracture/segment.h"
 #include "core/shell/shell.h"
+#include "tests/fracture/fracture_plate.h"
 #include "tests/shell/analytic_param.h"
 
 using namespace ps;
@@ -19,45 +20,10 @@ using ps::shell::Shell;
 
 namespace {
 
-struct Plate {
-  std::shared_ptr<pointcloud::Cloud> cloud;
-  std::shared_ptr<param::Parameterization> param;
-  std::vector<int> left, right;
-  int left_mid = -1, right_mid = -1;
-};
-
-// The unit plate [−½, ½]², θ = (x, y).
-Plate make_plate(int points) {
-  auto shape = ps::shell::testing::plate(1.0, 1.0, points);
-  Plate p;
-  p.param = std::make_shared<param::Parameterization>(shape.param);
-  p.cloud = std::shared_ptr<pointcloud::Cloud>(std::move(shape.cloud));
-  double best = 1e9, best_right = 1e9;
-  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
-    const Vec3& x = p.cloud->position(i);
-    if (std::abs(x.x() - 0.5) < 1e-9 && std::abs(x.y()) < best_right) best_right = std::abs(x.y()), p.right_mid = int(i);
-    if (std::abs(x.x() + 0.5) < 1e-9) {
-      p.left.push_back(int(i));
-      if (std::abs(x.y()) < best) best = std::abs(x.y()), p.left_mid = int(i);
-    }
-    if (std::abs(x.x() - 0.5) < 1e-9) p.right.push_back(int(i));
-  }
-  return p;
-}
-
-constexpr double kThickness = 0.01;
-
-shell::ShellOptions plate_options(int nodes) {
-  shell::ShellOptions o;
-  o.material.E = 1e7;
-  o.material.nu = 0.3;
-  o.material.thickness = kThickness;
-  o.material.density = 1000;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
-  o.discretization.basis = shell::Basis::quadratic;
-  return o;
-}
+using ps::fracture::testing::kThickness;
+using ps::fracture::testing::Plate;
+using ps::fracture::testing::make_plate;
+using ps::fracture::testing::plate_options;
 
 // Uniaxial tension σ along x: left edge held in x (and z), right edge pulled, one point held in y.
 std::unique_ptr<Shell> pulled_plate(const Plate& p, double sigma, int nodes = 300) {

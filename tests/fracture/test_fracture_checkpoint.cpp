@@ -13,8 +13,7 @@
 #include "core/fracture/fracture.h"
 #include "core/shell/checkpoint.h"
 #include "core/shell/shell.h"
-#include "tests/shell/analytic_param.h"
-#include "tests/shell/shell_options.h"
+#include "tests/fracture/fracture_plate.h"
 
 using namespace ps;
 using namespace ps::fracture;
@@ -22,34 +21,11 @@ using ps::shell::Shell;
 
 namespace {
 
-struct Plate {
-  std::shared_ptr<pointcloud::Cloud> cloud;
-  std::shared_ptr<param::Parameterization> param;
-  std::vector<int> left, right;
-  int left_mid = -1, right_mid = -1;
-};
+using ps::fracture::testing::kThickness;
+using ps::fracture::testing::Plate;
+using ps::fracture::testing::make_plate;
 
-Plate make_plate(int points) {
-  auto shape = ps::shell::testing::plate(1.0, 1.0, points);
-  Plate p;
-  p.param = std::make_shared<param::Parameterization>(shape.param);
-  p.cloud = std::shared_ptr<pointcloud::Cloud>(std::move(shape.cloud));
-  double best = 1e9, best_right = 1e9;
-  for (std::size_t i = 0; i < p.cloud->size(); ++i) {
-    const Vec3& x = p.cloud->position(i);
-    if (std::abs(x.x() - 0.5) < 1e-9) {
-      p.right.push_back(int(i));
-      if (std::abs(x.y()) < best_right) best_right = std::abs(x.y()), p.right_mid = int(i);
-    }
-    if (std::abs(x.x() + 0.5) < 1e-9) {
-      p.left.push_back(int(i));
-      if (std::abs(x.y()) < best) best = std::abs(x.y()), p.left_mid = int(i);
-    }
-  }
-  return p;
-}
-
-constexpr double kSigma = 1e4, kThickness = 0.01;
+constexpr double kSigma = 1e4;
 
 constexpr double kRamp = 0.05;
 shell::VecSchedule pull(double sign) {
@@ -65,12 +41,8 @@ void add_loads(Shell& s, const Plate& p) {
 }
 
 std::unique_ptr<Shell> notched_plate(const Plate& p, std::shared_ptr<Fracture>* fracture) {
-  shell::ShellOptions o;
-  o.material = {1e7, 0.3, kThickness, 1000};
-  o.nonlinear = false;
+  shell::ShellOptions o = ps::fracture::testing::plate_options(300);
   o.damping_mass = 20;
-  o.discretization.target_nodes = 300;
-  o.discretization.basis = shell::Basis::quadratic;
   auto s = std::make_unique<Shell>(*p.cloud, *p.param, o);
   std::vector<int> edges = p.left;
   edges.insert(edges.end(), p.right.begin(), p.right.end());
@@ -213,12 +185,8 @@ TEST(FractureCheckpoint, ResumedFractureRunEqualsTheStraightRun) {
 TEST(FractureCheckpoint, CheckpointBeforeTheFirstCrack) {
   const Plate p = make_plate(2500);
   auto make = [&](std::shared_ptr<Fracture>* f) {
-    shell::ShellOptions o;
-    o.material = {1e7, 0.3, kThickness, 1000};
-    o.nonlinear = false;
+    shell::ShellOptions o = ps::fracture::testing::plate_options(300);
     o.damping_mass = 20;
-    o.discretization.target_nodes = 300;
-    o.discretization.basis = shell::Basis::quadratic;
     auto s = std::make_unique<Shell>(*p.cloud, *p.param, o);
     s->fix(p.left, "xz");
     s->fix(p.right, "z");
