@@ -357,6 +357,11 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     hb.morse = std::move(mi);
   }
   const MorseFunction& m = hb.morse;
+  if (m.tips > 0)
+    throw Error("homology: genus " + std::to_string(hb.genus) + " was found only with " + std::to_string(m.tips) +
+                " protrusion tips as extra extrema (the plain Morse function was not fair); the saddles at the "
+                "tips' bases are no handle saddles, so that function gives no homology loops. Resample the cloud "
+                "more evenly or use more neighbours");
   for (const auto& s : m.saddles)
     if (s.index != -1)
       throw Error("homology: a degenerate saddle (index " + std::to_string(s.index) + ") at " +

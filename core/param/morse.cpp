@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <sstream>
 #include <string>
@@ -73,25 +74,94 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
 // while k = 12 gave χ = 1 for 8 of the 9 ring sizes and a silent genus 0 for one. So when the counts are
 // inconsistent at the requested k, the sparser graph is tried once before giving up (the error is the
 // first attempt's).
+//
+// Meshes of animals (bunny00.off closed or with holes at extreme points, cow, dino) still show extra extrema
+// (closed bunny: 7): the harmonic function is nearly flat in protrusions far from the Dirichlet sets, and a
+// single Dirichlet point is a weak source, flat in its own ear past a few spacings (3 of the 7 lie 0.05–0.1
+// from the maximum point, 3 in the other ear). MorseOptions::tips (tried last) grows single-point sets into
+// graph balls and adds the farthest points as further maximum balls (add_tips): every Dirichlet set is one
+// cap, so χ = extrema − saddles still counts the genus. The closed bunny then gives genus 0 (the sphere
+// message) with 2 tips. Such a function has saddles at the tips' bases that are no handle saddles, so
+// homology refuses it for genus >= 1: the tips only count the genus.
 MorseFunction fair_morse_function(const pointcloud::Cloud& cloud, const MorseOptions& options) {
   try {
     return morse_with(cloud, options);
   } catch (const Error& first) {
-    if (options.k <= 8) throw;
-    MorseOptions sparse = options;
-    sparse.k = 8;
-    try {
-      MorseFunction m = morse_with(cloud, sparse);
-      log::detail(std::string("Morse function: k = ") + std::to_string(options.k) + " failed (" + first.what() +
-                  "); k = 8 gives genus " + std::to_string(m.genus));
-      return m;
-    } catch (const Error&) {
-      throw first;
+    std::vector<MorseOptions> retries;
+    MorseOptions r = options;
+    if (options.k > 8) {
+      r.k = 8;
+      retries.push_back(r);
     }
+    if (options.tip_retry && !options.tips) {
+      r = options;
+      r.tips = true;
+      retries.push_back(r);
+      if (options.k > 8) {
+        r.k = 8;
+        retries.push_back(r);
+      }
+    }
+    for (const MorseOptions& o : retries) {
+      try {
+        MorseFunction m = morse_with(cloud, o);
+        log::detail(std::string("Morse function: k = ") + std::to_string(options.k) + " failed (" + first.what() +
+                    "); k = " + std::to_string(o.k) +
+                    (o.tips ? " with " + std::to_string(m.tips) + " tips and Dirichlet balls" : std::string()) +
+                    " gives genus " + std::to_string(m.genus));
+        return m;
+      } catch (const Error&) {
+      }
+    }
+    throw first;
   }
 }
 
 namespace {
+
+// MorseOptions::tips: with L the largest graph distance from the minimum set and r = L / 20, a single-point
+// minimum or maximum becomes the graph ball of radius r around it, and while some point lies at least L / 2
+// from every set, the farthest one's ball joins the maximum as a set of its own (at most 8). Returns how
+// many tips were added.
+int add_tips(const pointcloud::Cloud& cloud, int k, MorseFunction& m) {
+  const std::size_t n = cloud.size();
+  auto finite_max = [](const std::vector<double>& d) {
+    double best = 0;
+    for (double v : d)
+      if (std::isfinite(v)) best = std::max(best, v);
+    return best;
+  };
+  const double L = finite_max(graph_distances(cloud, k, m.minimum));
+  const double r = L / 20;
+  auto ball = [&](int c, std::vector<int>& into) {
+    const auto d = graph_distances(cloud, k, {c});
+    for (std::size_t i = 0; i < n; ++i)
+      if (int(i) != c && d[i] <= r) into.push_back(int(i));
+    return d;
+  };
+  if (m.minimum.size() == 1) ball(m.minimum.front(), m.minimum);
+  if (m.maximum.size() == 1) ball(m.maximum.front(), m.maximum);
+  std::vector<int> sets = m.minimum;
+  sets.insert(sets.end(), m.maximum.begin(), m.maximum.end());
+  std::vector<double> d = graph_distances(cloud, k, sets);
+  int tips = 0;
+  for (; tips < 8; ++tips) {
+    int far = -1;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(d[i]) && (far < 0 || d[i] > d[std::size_t(far)])) far = int(i);
+    if (far < 0 || d[std::size_t(far)] < L / 2) break;
+    m.maximum.push_back(far);
+    const auto dt = ball(far, m.maximum);
+    for (std::size_t i = 0; i < n; ++i) d[i] = std::min(d[i], dt[i]);
+    char line[128];
+    const Vec3& x = cloud.position(std::size_t(far));
+    std::snprintf(line, sizeof line, "morse: tip at (%.4g, %.4g, %.4g), %.3g from the other sets", x.x(), x.y(), x.z(),
+                  L);
+    log::detail(line);
+  }
+  return tips;
+}
+
 MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& options) {
   log::ScopedTimer timer("morse function");
   const std::size_t n = cloud.size();
@@ -144,6 +214,7 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
   }
   m.minimum_point = m.minimum.front();
   m.maximum_point = m.maximum.front();
+  if (options.tips) m.tips = add_tips(cloud, options.k, m);
 
   // === Harmonic function with the paper's umbrella operator (param-core's symmetric form, weights 1/|e|
   // on the symmetrized graph). Its weights are positive, so f is a weighted mean of its neighbours off the
@@ -208,9 +279,12 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
     }
   }
   m.extrema = options.interior_minimum && !loops.empty() ? 1 + int(loops.size()) : std::max<int>(int(loops.size()), 2);
+  m.extrema += m.tips;
   m.euler = m.extrema + extra_extrema - m.saddle_count;
   std::ostringstream what;
-  what << "found " << m.extrema << " extrema (the Dirichlet sets)";
+  what << "found " << m.extrema << " extrema (the Dirichlet sets";
+  if (m.tips) what << ", " << m.tips << " of them tips";
+  what << ")";
   if (extra_extrema) {
     what << " plus " << extra_extrema << " other extrema (";
     for (std::size_t e = 0; e < std::min<std::size_t>(3, extremum_points.size()); ++e) {

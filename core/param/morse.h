@@ -34,6 +34,11 @@ struct MorseOptions {
   bool interior_minimum = false;
   int gradient_k = 16;   // neighbours of the least-squares tangent-plane gradient (param-core GradientOperator)
   IndexOptions index;    // candidate clustering and the rings that decide the index
+  // tips: single-point Dirichlet sets grow into graph balls and the farthest points join the maximum as
+  // balls of their own (morse.cpp, add_tips), so no protrusion holds f flat; the genus count stays exact.
+  // tip_retry: fair_morse_function tries that after the plain function failed (the genus only: homology.h).
+  bool tips = false;
+  bool tip_retry = true;
 };
 
 struct MorseFunction {
@@ -47,6 +52,7 @@ struct MorseFunction {
   int euler = 0;                         // χ of the surface with its holes capped
   int boundaries = 0;
   int genus = 0;
+  int tips = 0;                          // maximum sets added by MorseOptions::tips
 };
 
 // Computes the function, its critical points and the genus. Throws ps::Error when the cloud is too small

@@ -472,3 +472,31 @@ TEST(Morse, FemurHandlesBelowTheSamplingAreAClearError) {
     EXPECT_NE(what.find("other extrema (at ("), std::string::npos) << what;
   }
 }
+
+// The closed bunny00.off (a sphere: genus 0, no rims). The plain Morse function between its two graph-diameter
+// ends (tail and one ear tip) has 7 extra extrema: 3 within 0.1 of the ear tip (a single Dirichlet point is a
+// weak source), 3 in the other ear and 1 at the bottom, where f is nearly flat. With the Dirichlet points grown
+// into balls and the farthest points added as further maxima (MorseOptions::tips, tried after the plain
+// function failed) the count is exact: genus 0, so parameterize gives its sphere message instead of "not fair".
+TEST(Morse, ClosedBunnyIsGenusZeroWithTips) {
+  pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/bunny00.off").data.positions);
+  param::MorseOptions plain;
+  plain.tip_retry = false;
+  try {
+    param::fair_morse_function(c, plain);
+    ADD_FAILURE() << "the plain Morse function was fair on the closed bunny";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("Morse function is not fair"), std::string::npos) << e.what();
+  }
+  const param::MorseFunction m = param::fair_morse_function(c);
+  EXPECT_EQ(m.genus, 0);
+  EXPECT_GE(m.tips, 1);
+  EXPECT_EQ(m.extrema, 2 + m.tips);
+  EXPECT_EQ(m.saddle_count, m.tips);  // χ = 2: one saddle at each tip's base
+  try {
+    param::parameterize(c);
+    ADD_FAILURE() << "a closed genus-0 cloud parameterized";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("closed genus-0 surface (a sphere)"), std::string::npos) << e.what();
+  }
+}
