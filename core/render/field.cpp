@@ -153,9 +153,20 @@ ColorField resolve_field(const Scene& scene, const std::string& requested, const
   }
   if (name == "checkerboard") {
     auto t = theta_of(scene, name);
-    double lo = HUGE_VAL, hi = -HUGE_VAL;
-    for (const auto& p : t) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+    double lo = HUGE_VAL, hi = -HUGE_VAL, lo2 = HUGE_VAL, hi2 = -HUGE_VAL;
+    for (const auto& p : t) lo = std::min(lo, p.x()), hi = std::max(hi, p.x()), lo2 = std::min(lo2, p.y()), hi2 = std::max(hi2, p.y());
     double s = options.checker_size > 0 ? options.checker_size : (hi > lo ? (hi - lo) / 16 : 1.0);
+    if (options.checker_size <= 0 && hi > lo && hi2 > lo2) {
+      // About 16 squares along θ1, choosing the count (12..24) whose squares also fit the θ2 extent best: on a
+      // periodic chart (a torus, a torus with holes) the last row would otherwise be a sliver of the other
+      // phase along the seam, which reads as a defect of the map.
+      double best = HUGE_VAL;
+      for (int m = 12; m <= 24; ++m) {
+        const double size = (hi - lo) / m, rows = (hi2 - lo2) / size;
+        const double sliver = std::abs(rows - std::round(rows));  // the last row's shortfall, in squares
+        if (sliver < best - 1e-12) best = sliver, s = size;
+      }
+    }
     require(std::isfinite(s) && s > 0, "checker_size must be a positive number");
     f.kind = FieldKind::checkerboard;
     f.checker_size = s;

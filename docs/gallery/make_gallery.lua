@@ -32,7 +32,16 @@ ps.render(dt, {file = out .. "/double_torus_checkerboard.png", width = 900, heig
 ps.render(dt, {file = out .. "/double_torus_domain.png", width = 900, height = 700, view = "domain", color = "patch",
                title = "double torus: patches, seams and the 2 zeros"})
 
--- 4. A shell, when the shell stage is built: a clamped plate under a corner load, coloured by stress.
+-- 4. Genus >= 1 with boundaries: a torus with two holes (genus found: 1; 2g + b - 1 = 3 forms; the chosen
+--    form's 4 zeros sit on the rims, so the rectangle's sides are partly rims, partly glued).
+local holed = ps.shapes.torus{n = 12000}:cut_hole({3, 0, 0}, 0.5):cut_hole({-3, 0, 0}, 0.5)
+local th = ps.parameterize(holed)
+ps.render(th, {file = out .. "/torus_holes_checkerboard.png", width = 900, height = 700, color = "checkerboard",
+               title = "torus with two holes: conformal checkerboard"})
+ps.render(th, {file = out .. "/torus_holes_domain.png", width = 900, height = 700, view = "domain", color = "lambda",
+               title = "torus with two holes: domain, seams and the rim zeros"})
+
+-- 5. A shell, when the shell stage is built: a clamped plate under a corner load, coloured by stress.
 if ps.shell then
   local c = ps.shapes.plate{width = 1, height = 1, n = 3000}
   local s = ps.shell(ps.parameterize(c), {E = 1e7, nu = 0.3, thickness = 0.01, nodes = 300})

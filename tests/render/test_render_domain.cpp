@@ -44,6 +44,28 @@ Scene torus_domain_scene(int n) {
   return s;
 }
 
+// Without checker_size the squares are about 1/16 of θ1's extent, in the count (12..24) that also fits θ2's
+// extent: the torus's θ2 period is 0.577 of θ1's, so 16 squares would leave a row of 0.24 of a square at the
+// seam (a sliver of the other phase that reads as a defect); 19 leave 0.03.
+TEST(RenderDomain, DefaultCheckerSizeFitsBothPeriods) {
+  test::no_display();
+  Scene s = torus_domain_scene(8000);
+  ImageOptions o;
+  o.file = test::out_dir() + "/torus_domain_default_checker.png";
+  o.width = 400;
+  o.height = 300;
+  o.color = "checkerboard";
+  const RenderInfo info = render_png(s, o);
+  double lo1 = HUGE_VAL, hi1 = -HUGE_VAL, lo2 = HUGE_VAL, hi2 = -HUGE_VAL;
+  for (const Vec3& t : s.points.positions)
+    lo1 = std::min(lo1, t.x()), hi1 = std::max(hi1, t.x()), lo2 = std::min(lo2, t.y()), hi2 = std::max(hi2, t.y());
+  const double columns = (hi1 - lo1) / info.checker_size, rows = (hi2 - lo2) / info.checker_size;
+  EXPECT_NEAR(columns, std::round(columns), 1e-9);
+  EXPECT_GE(std::round(columns), 12);
+  EXPECT_LE(std::round(columns), 24);
+  EXPECT_NEAR(rows, std::round(rows), 0.05) << columns << " columns";
+}
+
 TEST(RenderDomain, CheckerboardSquaresStaySquare) {
   test::no_display();
   Scene s = torus_domain_scene(30000);
