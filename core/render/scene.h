@@ -68,7 +68,7 @@ struct ImageOptions {
   Camera camera;
   bool colorbar = true;         // scalar bar with the field's name and units (none for checkerboard/solid)
   std::string title;            // "" → scene.title
-  double checker_size = 0;      // side of a checkerboard square in θ units; 0 → 1/16 of the θ1 extent
+  double checker_size = 0;      // side of a checkerboard square in θ units; 0 → θ1 extent / (12..24), fitting θ2
   int isolines = 16;            // theta1/theta2 fields: number of isolines over the range
   // Colour range of a scalar field: [range_min, range_max] when given (NaN → the data's), else the data's
   // range with `clip` percent of the points allowed beyond each end (a point load's stress spike would
