@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "core/common/error.h"
@@ -382,7 +383,9 @@ StaticResult Shell::solve_static(const StaticOptions& options) {
   // A static state is at rest; a later dynamic run starts from it.
   state_.v.setZero(as.dofs());
   state_.has_acceleration = false;
-  timer.set_extra(std::to_string(r.iterations) + " iterations, residual " + std::to_string(r.residual));
+  char residual[32];
+  std::snprintf(residual, sizeof residual, "%.3g", r.residual);  // relative: 1e-12 must not print as 0.000000
+  timer.set_extra(std::to_string(r.iterations) + " iterations, residual " + residual);
   return r;
 }
 
