@@ -1,6 +1,7 @@
 #include "core/shell/assembly.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include "core/common/error.h"
@@ -53,6 +54,21 @@ Assembler::Assembler(MechanicsModel model, const Material& material, Kinematics 
   start_.assign(nq + 1, 0);
   pair_start_.assign(nq + 1, 0);
   weight_.resize(nq);
+  // The m² stiffness slots per point are indexed by int: counted in 64 bits first. The bunny00.off opened by
+  // one hole at 817 nodes (λ of its disk map over four decades) had hundreds of nodes per quadrature point,
+  // Σ m² overflowed and slot_.resize threw "vector::_M_default_append".
+  std::size_t pairs = 0, covering = 0;
+  for (std::size_t q = 0; q < nq; ++q) {
+    const std::size_t m = model_.quadrature[q].shape.nodes.size();
+    covering += m;
+    pairs += m * m;
+  }
+  require(pairs < std::size_t(std::numeric_limits<int>::max()),
+          "shell: " + std::to_string(covering / nq) + " nodes cover each quadrature point on average (" +
+              std::to_string(pairs) + " stiffness entries over " + std::to_string(nq) +
+              " points): the node supports overlap far more than a shell needs, usually a parameterization whose "
+              "conformal factor varies too much for one node layout (see p:info().lambda); open the model "
+              "with more holes, ask for fewer nodes or a smaller eta");
   for (std::size_t q = 0; q < nq; ++q) {
     const std::size_t m = model_.quadrature[q].shape.nodes.size();
     start_[q + 1] = start_[q] + int(m);

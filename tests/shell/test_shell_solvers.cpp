@@ -13,6 +13,7 @@
 
 #include "core/common/log.h"
 
+#include "core/shell/assembly.h"
 #include "core/shell/constrained_solver.h"
 #include "core/shell/shell.h"
 #include "tests/shell/cantilever_plate.h"
@@ -276,4 +277,26 @@ TEST(ShellSolvers, StepFromTheStaticEquilibriumConverges) {
   const StepReport r = dyn.step(st, s.loads(), 0.005, Integrator::backward_euler);
   EXPECT_LE(r.iterations, 4);
   EXPECT_LT(max_abs(st.u - u0), 1e-7 * max_abs(u0));
+}
+
+// Supports that overlap without bound (bunny00.off opened by one hole at 817 nodes: hundreds of nodes per
+// quadrature point) overflowed the int count of the m² stiffness slots, and the shell failed with
+// "vector::_M_default_append". One point covered by 50,000 nodes (2.5e9 slots) is now a clear error that says
+// how many nodes cover each point and what to change.
+TEST(ShellSolvers, OverlappingSupportsAreAClearError) {
+  MechanicsModel model;
+  model.nodes = 50000;
+  model.reference.assign(std::size_t(model.nodes), Vec3::Zero());
+  QuadraturePoint q;
+  q.weight = 1;
+  for (int I = 0; I < model.nodes; ++I) q.shape.nodes.push_back(I);
+  model.quadrature.push_back(q);
+  try {
+    Assembler a(model, Material{}, Kinematics::nonlinear);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("50000 nodes cover each quadrature point on average"), std::string::npos) << what;
+    EXPECT_NE(what.find("fewer nodes"), std::string::npos) << what;
+  }
 }
