@@ -213,7 +213,8 @@ render::Scene param_scene(lua_State* L, int idx, const SceneRequest& req) {
     s.points = param::param_point_data(*obj.cloud, p);
   }
   s.default_color = "checkerboard";
-  s.title = "genus " + std::to_string(p.genus) + ", " + std::to_string(p.boundaries) + " boundaries";
+  s.title = "genus " + std::to_string(p.genus) + ", " + std::to_string(p.boundaries) +
+            (p.boundaries == 1 ? " boundary" : " boundaries");
   return s;
 }
 }  // namespace
