@@ -166,7 +166,8 @@ int l_plot(lua_State* L) {
   });
 }
 
-// The Cloud's scene: its points and normals (estimated if the file had none); x/y/z need no arrays.
+// The Cloud's scene: its points and normals (estimated if the file had none); x/y/z need no arrays, and
+// "boundary" colours the boundary loops.
 render::Scene cloud_scene(lua_State* L, int idx, const SceneRequest& request) {
   auto& cloud = check_object<pointcloud::Cloud>(L, idx, "Cloud", "object");
   if (request.view == render::View::domain)
@@ -177,6 +178,14 @@ render::Scene cloud_scene(lua_State* L, int idx, const SceneRequest& request) {
   s.points.positions = cloud.positions();
   s.points.normals = cloud.normals();
   s.default_color = "z";
+  // The boundary loops only when asked for (the stage is not computed for other fields): 0 inside, k on loop k.
+  if (request.color == "boundary") {
+    std::vector<double> loop(cloud.size(), 0.0);
+    const auto& loops = cloud.boundaries().loops;
+    for (std::size_t k = 0; k < loops.size(); ++k)
+      for (int i : loops[k]) loop[std::size_t(i)] = double(k + 1);
+    s.points.add_scalar("boundary", loop);
+  }
   return s;
 }
 

@@ -183,5 +183,25 @@ TEST(RenderSurface, ColourRangeAndClip) {
             std::string::npos);
 }
 
+// A Cloud's "boundary" field: the loop number per point (0 inside), computed only when asked for. A plate with a
+// hole has two loops; the rendered range is 0..2 and the boundary stage ran once (not for the plain render).
+TEST(RenderSurface, CloudBoundaryField) {
+  test::no_display();
+  const test::LuaRun r = test::run_lua(R"(
+    local c = ps.shapes.plate{n = 3000}:cut_hole({0, 0, 0}, 0.2)
+    local file = ")" + test::out_dir() + R"(/plate_boundary.png"
+    ps.render(c, {file = file, color = "z", width = 320, height = 240})
+    before = ps.stage_count("boundaries")
+    local info = ps.render(c, {file = file, color = "boundary", width = 320, height = 240})
+    after = ps.stage_count("boundaries")
+    lo, hi, loops = info.min, info.max, #c:boundaries()
+  )", {"before", "after", "lo", "hi", "loops"});
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.globals.at("loops"), 2);
+  EXPECT_EQ(r.globals.at("lo"), 0);
+  EXPECT_EQ(r.globals.at("hi"), 2);
+  EXPECT_EQ(r.globals.at("after") - r.globals.at("before"), 1);
+}
+
 }  // namespace
 }  // namespace ps::render
