@@ -102,17 +102,27 @@ int l_fracture(lua_State* L) {
   });
 }
 
-// s:cracks() → {{patch =, points = {{u, v}, ...}, front =, back =, secondary =, crack =}, ...}: one entry per
-// piece (a crack crossing seams has one piece per patch, `crack` numbers the whole crack).
-int l_cracks(lua_State* L) {
-  return guarded(L, "Shell:cracks", [&] {
+// A method returning a list of the fracture's state (an empty list when fracture is off): `rows(f, append)`
+// pushes each entry's table and calls append() to store it as the next element.
+template <class Rows>
+int fracture_list(lua_State* L, const char* name, Rows rows) {
+  return guarded(L, name, [&] {
     check_max_args(L, 1);
     ShellObject& obj = shell_object(L);
     lua_newtable(L);
-    auto f = fracture_of(obj);
-    if (!f) return 1;
-    int row = 0;
-    const auto& cracks = f->cracks();
+    if (auto f = fracture_of(obj)) {
+      int row = 0;
+      rows(*f, [&] { lua_rawseti(L, -2, ++row); });
+    }
+    return 1;
+  });
+}
+
+// s:cracks() → {{patch =, points = {{u, v}, ...}, front =, back =, secondary =, crack =}, ...}: one entry per
+// piece (a crack crossing seams has one piece per patch, `crack` numbers the whole crack).
+int l_cracks(lua_State* L) {
+  return fracture_list(L, "Shell:cracks", [&](const fracture::Fracture& f, const auto& append) {
+    const auto& cracks = f.cracks();
     for (std::size_t k = 0; k < cracks.size(); ++k) {
       const fracture::Crack& c = cracks[k];
       for (std::size_t p = 0; p < c.pieces.size(); ++p) {
@@ -131,10 +141,9 @@ int l_cracks(lua_State* L) {
           lua_rawseti(L, -2, lua_Integer(i + 1));
         }
         lua_setfield(L, -2, "points");
-        lua_rawseti(L, -2, ++row);
+        append();
       }
     }
-    return 1;
   });
 }
 
@@ -142,14 +151,8 @@ int l_cracks(lua_State* L) {
 // initiated =, grown =, arrested =, seconds =, cpu_seconds =, rebuild_seconds =, max_stress =, in_process_zones =,
 // initiated_patch =, initiated_at = {u, v} (where a new crack started)}, ...}
 int l_fracture_frames(lua_State* L) {
-  return guarded(L, "Shell:fracture_frames", [&] {
-    check_max_args(L, 1);
-    ShellObject& obj = shell_object(L);
-    lua_newtable(L);
-    auto f = fracture_of(obj);
-    if (!f) return 1;
-    int row = 0;
-    for (const fracture::FractureFrame& fr : f->history()) {
+  return fracture_list(L, "Shell:fracture_frames", [&](const fracture::Fracture& f, const auto& append) {
+    for (const fracture::FractureFrame& fr : f.history()) {
       if (!fr.rebuilt) continue;
       lua_newtable(L);
       set_field(L, "step", double(fr.step));
@@ -170,9 +173,8 @@ int l_fracture_frames(lua_State* L) {
         push_vec2(L, fr.initiated_at);
         lua_setfield(L, -2, "initiated_at");
       }
-      lua_rawseti(L, -2, ++row);
+      append();
     }
-    return 1;
   });
 }
 
