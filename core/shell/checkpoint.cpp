@@ -220,27 +220,33 @@ void save_checkpoint(const std::string& path, const Shell& shell) {
   }
   if (shell.source_cloud() && shell.source_param()) {
     // Optional: the cloud (positions and unit normals, exact doubles) and the parameterization (param_file's
-    // bytes), so that restoring needs neither (restore_checkpoint(path)).
-    const pointcloud::Cloud& c = *shell.source_cloud();
-    const Points& normals = c.normals();
-    Out o;
-    o.u64(c.size());
-    for (const Vec3& x : c.positions()) o.vec3(x);
-    o.u64(normals.size());
-    for (const Vec3& n : normals) o.vec3(n);
-    body.section(kCloud, o);
-    // param_file's bytes carry the cloud's fingerprint; one made elsewhere than ps.parameterize (the tests'
-    // analytic ones) may leave it unset, and the key section ties it to this cloud anyway.
-    const param::Parameterization& p = *shell.source_param();
-    Out q;
-    if (p.fingerprint == shell.cloud_fingerprint()) {
-      q.str(param::param_bytes(p));
-    } else {
-      param::Parameterization keyed = p;
-      keyed.fingerprint = shell.cloud_fingerprint();
-      q.str(param::param_bytes(keyed));
+    // bytes), so that restoring needs neither (restore_checkpoint(path)). Serialized once per shell.
+    std::string& sections = shell.source_sections();
+    if (sections.empty()) {
+      const pointcloud::Cloud& c = *shell.source_cloud();
+      const Points& normals = c.normals();
+      Out o;
+      o.u64(c.size());
+      for (const Vec3& x : c.positions()) o.vec3(x);
+      o.u64(normals.size());
+      for (const Vec3& n : normals) o.vec3(n);
+      Out both;
+      both.section(kCloud, o);
+      // param_file's bytes carry the cloud's fingerprint; one made elsewhere than ps.parameterize (the tests'
+      // analytic ones) may leave it unset, and the key section ties it to this cloud anyway.
+      const param::Parameterization& p = *shell.source_param();
+      Out q;
+      if (p.fingerprint == shell.cloud_fingerprint()) {
+        q.str(param::param_bytes(p));
+      } else {
+        param::Parameterization keyed = p;
+        keyed.fingerprint = shell.cloud_fingerprint();
+        q.str(param::param_bytes(keyed));
+      }
+      both.section(kParam, q);
+      sections = std::move(both.b);
     }
-    body.section(kParam, q);
+    body.b += sections;
   }
   write_atomically(path, [&](const std::string& tmp) {
     std::ofstream f(tmp, std::ios::binary);

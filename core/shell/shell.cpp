@@ -331,6 +331,7 @@ void Shell::set_source(std::shared_ptr<const pointcloud::Cloud> cloud,
               parameterization_key(*param) == param_key_,
           "shell: set_source with another cloud or parameterization than the shell was built on");
   source_cloud_ = std::move(cloud);
+  source_sections_.clear();
   source_param_ = std::move(param);
 }
 

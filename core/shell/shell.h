@@ -132,6 +132,9 @@ class Shell {
   void set_source(std::shared_ptr<const pointcloud::Cloud> cloud, std::shared_ptr<const param::Parameterization> param);
   const pointcloud::Cloud* source_cloud() const { return source_cloud_.get(); }
   const param::Parameterization* source_param() const { return source_param_.get(); }
+  // The checkpoint's source sections (cloud and parameterization), serialized by the first checkpoint and
+  // kept: they do not change, and a periodic checkpoint of a large cloud would rewrite megabytes each time.
+  std::string& source_sections() const { return source_sections_; }
   // Restore: the state (sizes checked against the nodes), the last step's dt and integrator, and the
   // scheduled loads still to be given (a later force/moment/... call with the same kind and points fills one).
   void restore_state(const DynamicState& state, double last_dt, Integrator last_integrator,
@@ -216,6 +219,7 @@ class Shell {
   std::uint64_t cloud_fingerprint_ = 0, param_key_ = 0;
   std::shared_ptr<const pointcloud::Cloud> source_cloud_;
   std::shared_ptr<const param::Parameterization> source_param_;
+  mutable std::string source_sections_;  // empty until the first checkpoint with a source
   long last_checkpoint_step_ = -1;
   double last_checkpoint_time_ = 0;
   std::vector<std::function<void(Shell&)>> history_;
