@@ -1,4 +1,4 @@
-// pointshell: run a Lua scenario (lua-api.md "Command line").
+// pointshell: run a Lua scenario (docs/API.md "Command line").
 //   pointshell SCRIPT.lua [ARGS...]     run a scenario
 //   pointshell                          run the built-in default scenario (writes ./pointshell-out/)
 //   pointshell --help | --version

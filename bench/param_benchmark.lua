@@ -1,4 +1,4 @@
--- Parameterization benchmark (issue 3 acceptance 1 and 6): the torus modulus ladder for both Laplacians
+-- Parameterization benchmark: the torus modulus ladder for both Laplacians
 -- (points vs error vs time), the opened bunny, and a 200,000-point torus with the process's peak memory.
 --   pointshell bench/param_benchmark.lua [bunny00.off] [ladder|bunny|big|all]
 -- Single-threaded (the stages run on one core). Prints the call's wall and process CPU time (CPU is the comparable

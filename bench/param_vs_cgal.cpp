@@ -1,4 +1,4 @@
-// Benchmark (issue 3 acceptance 5; not part of the product, not a test): pointshell's point-cloud
+// Benchmark: pointshell's point-cloud
 // parameterization against the mesh methods a user would pick instead, CGAL's Surface_mesh_parameterization
 // LSCM (free border) and discrete conformal map (border fixed on a circle by arc length), on the same
 // disk-topology model: a triangle mesh for CGAL, its vertices (no faces) for pointshell.

@@ -1,5 +1,4 @@
--- Benchmark (not a test): off-screen rendering time of a 200,000-point cloud at 1920×1080 (issue 4:
--- under 2 s), first image (creates the GL context, compiles shaders) and later ones.
+-- Benchmark (not a test): off-screen rendering time of a 200,000-point cloud at 1920×1080, first image (creates the GL context, compiles shaders) and later ones.
 --   build/app/pointshell --verbose bench/render_timings.lua
 local function bench(name, cloud, opts)
   for k = 1, 3 do

@@ -1,4 +1,4 @@
-// Frame-time benchmark for issue 5 acceptance 7: a cantilevered aluminium plate (the default scenario's
+// Frame-time benchmark: a cantilevered aluminium plate (the default scenario's
 // model: 1 m × 0.5 m, E = 7e10, t = 2 mm, clamped along x = −0.5, 2 N at the free corners ramped over
 // 0.1 s, backward Euler dt = 0.005) at ~500 nodes, linear (matrix factored once) and geometrically
 // nonlinear (Newton with reassembly). Prints per-frame CPU time (getrusage: the process's user + system

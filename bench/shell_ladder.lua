@@ -1,4 +1,4 @@
--- Shell benchmark: run time against error (issue 5, acceptance 6).
+-- Shell benchmark: run time against error.
 -- For the simply supported square plate (w_max), the Scordelis–Lo roof (0.3006) and the pinched cylinder
 -- (1.8282e-5): a ladder of node counts through the whole product (ps.shapes → ps.parameterize → ps.shell,
 -- linear Kirchhoff–Love, whole models) for each MLS basis, and the same problems through CalculiX (ccx,
@@ -28,7 +28,7 @@ local bases = {}
 for b in (os.getenv("PS_BENCH_BASES") or "linear,quadratic,cubic"):gmatch("[^,]+") do bases[#bases + 1] = b end
 local run_ccx = os.getenv("PS_BENCH_CCX") ~= "0"
 
--- The three problems (shared/design/benchmarks.md). Each gives the pointshell model (cloud, conditions,
+-- The three problems (docs/shell.md). Each gives the pointshell model (cloud, conditions,
 -- loads, the measured value) and the ccx model (mesh map, conditions, loads, the watched node).
 local problems = {}
 

@@ -1,4 +1,4 @@
--- Topology-stage timing (param-topology): a torus R = 2, r = 1 of N points (default 200,000) parameterized
+-- Topology-stage timing: a torus R = 2, r = 1 of N points (default 200,000) parameterized
 -- with the defaults; run with --verbose to see the Morse function, its umbrella factorization, the homology
 -- basis (tracing, cuts, periodic solves) and the rest, each timed.
 --   pointshell --verbose bench/topology_timing.lua [N]

@@ -4,7 +4,7 @@ add_library(ps_scripting STATIC
   module.cpp
   wrap_pointcloud.cpp)
 target_link_libraries(ps_scripting PUBLIC pointshell_core pointshell_lua PRIVATE pointshell_warnings)
-# Stages add their wrappers when they exist (each stage's wrap file is listed by its own owner).
+# Stages add their wrappers when they exist (each stage lists its own wrap file).
 foreach(stage param shell fracture render)
   if(TARGET ps_${stage} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wrap_${stage}.cpp)
     target_sources(ps_scripting PRIVATE wrap_${stage}.cpp)

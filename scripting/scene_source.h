@@ -3,7 +3,6 @@
 // "Shell"), registered by the wrap file that owns the type (from its open_<stage>). ps.render looks the
 // object's type up here, so adding a renderable type needs no change in wrap_render.cpp.
 // Header-only (no link dependency): a wrap file can include it whether or not ps_render is built.
-// Instructions for owners: /work/notes/render-interface.md.
 #include <lua.hpp>
 
 #include <functional>

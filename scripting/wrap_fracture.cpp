@@ -1,4 +1,4 @@
-// Lua glue for fracture (lua-api.md "Shell": s:fracture, s:cracks): methods added to the Shell type. Only
+// Lua glue for fracture (docs/API.md "Shell": s:fracture, s:cracks): methods added to the Shell type. Only
 // argument checking and conversion; the method is core/fracture/fracture.h. Patches are 1-based here.
 #include <memory>
 #include <string>

@@ -1,4 +1,4 @@
-// Lua glue for the parameterization (lua-api.md "Parameterization"): ps.parameterize, ps.load_param and
+// Lua glue for the parameterization (docs/API.md "Parameterization"): ps.parameterize, ps.load_param and
 // the Param methods. Indices are 1-based here and 0-based in the core.
 #include <algorithm>
 #include <memory>

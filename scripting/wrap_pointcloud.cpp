@@ -1,4 +1,4 @@
-// Lua glue for point clouds (lua-api.md "Point clouds"): ps.load, ps.shapes.*, Cloud and Selection.
+// Lua glue for point clouds (docs/API.md "Point clouds"): ps.load, ps.shapes.*, Cloud and Selection.
 // Indices are converted between Lua's 1-based and the core's 0-based here only.
 #include <memory>
 

@@ -1,4 +1,4 @@
-// Lua glue for images (lua-api.md "Rendering"): ps.render(obj, {...}) and ps.plot{...}. The object is
+// Lua glue for images (docs/API.md "Rendering"): ps.render(obj, {...}) and ps.plot{...}. The object is
 // turned into a render::Scene by the builder registered for its type (scripting/scene_source.h); this
 // file registers the Cloud's. Options are read here, nothing is computed here.
 #include <memory>

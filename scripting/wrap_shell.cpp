@@ -1,4 +1,4 @@
-// Lua glue for shells (lua-api.md "Shell"): ps.shell and the Shell methods. Only argument checking and
+// Lua glue for shells (docs/API.md "Shell"): ps.shell and the Shell methods. Only argument checking and
 // conversion; the mechanics is core/shell/shell.h. Indices are 1-based here and 0-based in the core.
 #include <memory>
 #include <string>
@@ -482,7 +482,7 @@ int l_export(lua_State* L) {
 
 // s:export_domain(path): the parameter domain as ParaView sees it — the simulation nodes at (θ1, θ2, 0)
 // with their patch, cell size and support half widths, and as lines (cell array line_kind) each node's
-// square support (tag = node number), the patch rectangles and the seams (lua-api.md "Shell").
+// square support (tag = node number), the patch rectangles and the seams (docs/API.md "Shell").
 int l_export_domain(lua_State* L) {
   return guarded(L, "Shell:export_domain", [&] {
     check_max_args(L, 2);

@@ -1,4 +1,4 @@
--- 103: lazy stages — a scene computes only what it asks for (issue 2, acceptance 6).
+-- 103: lazy stages — a scene computes only what it asks for.
 local c = ps.shapes.sphere{n = 2000}
 c:save("out/bare.xyz")                 -- with the generator's normals
 local f = assert(io.open("out/bare.xyz"))

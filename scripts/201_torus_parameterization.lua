@@ -1,4 +1,4 @@
--- 201: global conformal parameterization of a torus of revolution (paper §3; issue 3 acceptance 1 at a
+-- 201: global conformal parameterization of a torus of revolution (paper §3) at a
 -- small size). The genus and the two homology loops are found from the points (fair Morse function), the
 -- holomorphic 1-form is integrated to (θ1, θ2), and the modulus τ is read from its two periods:
 -- exact τ = r/√(R² − r²) (0.577350 for R = 2, r = 1), conformal factor max/min (R + r)/(R − r) = 3.

@@ -1,4 +1,4 @@
--- 202: conformal maps of open shapes onto rectangles (issue 3 acceptance 4): a plate (disk), an open
+-- 202: conformal maps of open shapes onto rectangles: a plate (disk), an open
 -- cylinder and a hemisphere with a hole (annuli, θ2 periodic), a cylindrical roof panel (disk). The
 -- developable ones map isometrically, so the rectangle's sides equal the surface's arc lengths; the
 -- hemisphere's zone between latitudes 0° and 60° has the Mercator modulus artanh(sin 60°)/(2π).

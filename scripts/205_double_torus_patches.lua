@@ -1,4 +1,4 @@
--- 205: issue 3 acceptance 2 from Lua — a closed genus-2 surface (ps.shapes.double_torus): the genus is found
+-- 205: a closed genus-2 surface (ps.shapes.double_torus): the genus is found
 -- (4 saddles of the fair Morse function), 4 basis forms, 2 zeros, and the paper's patch decomposition:
 -- cylinders between the critical levels through the zeros, each sliced to a rectangle, with the seam table.
 --   pointshell scripts/205_double_torus_patches.lua

@@ -1,4 +1,4 @@
--- 206: issue 3, genus >= 1 with boundaries from Lua: a torus with one hole and with two holes. The genus is
+-- 206: genus >= 1 with boundaries from Lua: a torus with one hole and with two holes. The genus is
 -- found (not given), 2g + b - 1 forms, the zeros of the chosen handle form lie on the rims (with one
 -- boundary every closed form has flux 0 through it, so its normal derivative changes sign along the rim),
 -- and the paper's patch decomposition: one cylinder whose top and bottom sides are partly the rims (free)

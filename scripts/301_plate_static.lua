@@ -1,4 +1,4 @@
--- 301: a simply supported square plate under uniform pressure (benchmarks.md, "Shell statics (linear)").
+-- 301: a simply supported square plate under uniform pressure (docs/shell.md).
 -- The plate is parameterized by the real pipeline (ps.parameterize: a disk mapped to a rectangle), turned
 -- into a meshless Kirchhoff–Love shell, supported along its boundary and loaded by a pressure.
 -- Run:  pointshell scripts/301_plate_static.lua

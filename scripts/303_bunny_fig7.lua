@@ -4,7 +4,7 @@
 -- holes at the two ear tips and the bottom, the two boundary forms combined, cut along the critical level
 -- curve through the zero into three cylinders (paper §3.2 steps 2-4; docs/param.md "Genus 0 with b ≥ 3"):
 -- three rectangles glued by the seam table, so the shell's supports cross the seams and nothing is glued
--- across a fold (the session-2 single chart with slits gave a reference fit rms of 1.8 % of the size).
+-- across a fold (a single chart with slits gave a reference fit rms of 1.8 % of the size).
 --   pointshell scripts/303_bunny_fig7.lua [bunny00.off]
 -- Writes out/bunny_fig7_E5e7.pvd (+ frames) and out/bunny_fig7_E1e7.pvd, and the stress images
 -- out/bunny_fig7_E5e7.png, out/bunny_fig7_E1e7.png (and *_displacement.png).

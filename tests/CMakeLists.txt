@@ -29,4 +29,4 @@ endforeach()
 
 add_subdirectory(cli)
 add_subdirectory(scripts)
-add_subdirectory(bench)   # helpers of the bench/ programs (shell-bench)
+add_subdirectory(bench)   # helpers of the bench/ programs

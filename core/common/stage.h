@@ -1,5 +1,5 @@
 #pragma once
-// Lazy stages: "skip what a scene doesn't need" (overview.md).
+// Lazy stages: "skip what a scene doesn't need".
 //
 // A stage is declared once, as a member `Lazy<T> x_{"name"}` of the object that owns its inputs, and
 // asked for with `x_.get(key, compute)`. The key lists everything the value depends on: parameters

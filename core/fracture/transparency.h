@@ -18,7 +18,7 @@
 namespace ps::fracture {
 
 struct TransparencyOptions {
-  double opaque_length = 1.0;   // s̄_c in cells of the node (math-notes §6: about one node spacing)
+  double opaque_length = 1.0;   // s̄_c in cells of the node (docs/fracture.md: about one node spacing)
   double gamma = 2.0;           // exponent (γ = 2: C¹ weight across the tip ray)
   int basis_order = 2;          // of the MLS basis: how many node rows a point beside a crack needs
   // Nodes within (order + 1) cells of a crack get supports of half side at least (order + ½ + margin)

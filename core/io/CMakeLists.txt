@@ -5,6 +5,6 @@ add_library(ps_io STATIC
   read_text.cpp
   read_vtk.cpp
   vtp.cpp
-  pvd.cpp)  # time series (render owner)
+  pvd.cpp)  # time series
 target_link_libraries(ps_io PUBLIC ps_common PRIVATE CGAL::CGAL
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry pointshell_warnings)

@@ -1,4 +1,4 @@
-# Global conformal parameterization (paper §3). Sources of param-core and param-topology: one per line.
+# Global conformal parameterization (paper §3). Sources: one per line.
 add_library(ps_param STATIC
   operators.cpp
   laplacian.cpp

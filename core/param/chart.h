@@ -36,7 +36,7 @@ struct MapQuality {
   double mean = 0, p95 = 0, max = 0;
 };
 
-// Per-point least-squares Jacobian of θ over the gradient operator's neighbourhoods (math-notes §2
+// Per-point least-squares Jacobian of θ over the gradient operator's neighbourhoods (docs/param.md
 // "Measuring conformality on points"). Points within `exclusion` (model units) of a zero are excluded
 // from the distortion figures (σ2 → 0 there by nature, not by error).
 MapQuality map_quality(const pointcloud::Cloud& cloud, const GradientOperator& grad, const std::vector<Vec2>& theta,

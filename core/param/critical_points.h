@@ -1,6 +1,6 @@
 #pragma once
 // Critical points of a function on the cloud, and zeros of a tangent vector field, found by their index
-// rather than by a small magnitude alone (math-notes §2):
+// rather than by a small magnitude alone (docs/param.md):
 //  - candidates: points where the sign of a local difference d(p, q) (f(q) - f(p) for a function, the
 //    local integral of a 1-form) changes other than twice around the angularly sorted, tangent-projected
 //    neighbours (0 changes: extremum; 4: simple saddle; 2(1 - index) in general), and points where the

@@ -8,7 +8,7 @@
 //  - point labels (the first one, kept for analytic cuts in tests and as the fallback): the points in a
 //    band around τ get the side they lie on, and a pair labelled (-1, +1) crosses. One label per point
 //    cannot tell two strands of τ closer than two band widths apart: the pairs between them get conflicting
-//    labels (a jump where there is none; docs/param-topology.md item 8, the 8,000-point double torus seed 2).
+//    labels (a jump where there is none; docs/topology.md item 8, the 8,000-point double torus seed 2).
 //  - edge crossings (`by_edges`, built by mark_crossings): every neighbour pair near τ is tested for the
 //    signed number of times its segment crosses the polyline (in the tangent plane of the pair). The
 //    jump of a pair is that count, so strands of τ side by side, and strands on other sheets, are told apart.

@@ -474,7 +474,7 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
                   std::to_string(band) + ") may be too wide for the model's features: use fewer operator "
                   "neighbours or resample more densely");
   }
-  // === Periodic harmonic forms, one factorization for all (param-core's solver pins one point; with
+  // === Periodic harmonic forms, one factorization for all (the solver pins one point; with
   // boundaries every boundary point is fixed at 0, and the boundary forms share that factor).
   const auto& bloops = cloud.boundaries().loops;
   std::vector<int> fixed;

@@ -1,7 +1,7 @@
 #pragma once
 // A homology basis of a closed genus-g point cloud from a fair Morse function (paper §3.3 "Computing
 // homology basis using fair Morse function"; Ni, Garland, Hart 2004), and the cut along each loop
-// (paper §3.2 step 3) that param-core's periodic harmonic solver needs for eq. (1).
+// (paper §3.2 step 3) that the periodic harmonic solver needs for eq. (1).
 //
 // Each saddle s of the Morse function f (core/param/morse.h) has two descending separatrices: the integral
 // curves of -∇f leaving s through the two sectors of its neighbourhood where f < f(s). Both end at the
@@ -12,7 +12,7 @@
 // (they flow into the same valley) the common tail is traversed twice in opposite directions: that changes
 // neither the class nor the edge-crossing cut (pairs crossing both strands count +1 − 1).
 //
-// For each loop the periodic harmonic function of eq. (1) (jump 1 across its cut, param-core's solver) gives
+// For each loop the periodic harmonic function of eq. (1) (jump 1 across its cut, the solver) gives
 // the harmonic 1-form ω_j dual to it. The basis is not canonical: the intersection matrix I_ij = γ_i · γ_j
 // (the algebraic intersection number, positive when (t_i, t_j) is oriented like the outward normal) says
 // how the loops pair. It is read from the forms: ∮_{γ_i} ω_j = γ_i · γ_j, an integer (f_j is 1 on τ⁺ and

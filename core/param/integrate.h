@@ -55,7 +55,7 @@ Integral integrate_least_squares(const HarmonicSolver& solver, const Points& x, 
                                  const std::vector<std::optional<double>>& known = {});
 
 // Dirichlet energy Σ_edges w_ij (f_j - f_i - J_ij·period)² of a (multivalued) function on L's edges; for the
-// robust Laplacian this is ∫|∇f|² dA. On the torus, the energy of the unit-period function is τ (math-notes §1).
+// robust Laplacian this is ∫|∇f|² dA. On the torus, the energy of the unit-period function is τ (docs/param.md).
 double dirichlet_energy(const Laplacian& lap, const Eigen::VectorXd& f, const EdgeJumps* jumps = nullptr,
                         double period = 1);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Laplace–Beltrami operators on a point cloud (paper §3.3 "Approximating the Laplacian"; math-notes §1).
+// Laplace–Beltrami operators on a point cloud (paper §3.3 "Approximating the Laplacian"; docs/param.md).
 // Both are returned in the same symmetric form: a stiffness matrix L (positive semidefinite, rows sum to
 // zero, so constants are in its null space) and a diagonal mass. The Laplacian of f at point i is
 // Δf(i) ≈ -(L f)_i / mass_i; harmonic functions solve L f = 0 at the free points.
@@ -30,11 +30,11 @@ struct Laplacian {
 // nearest neighbours. On the symmetrized kNN graph, W_ij = 1/|e_ij|, the paper's normalized operator
 // Σ ε_pq (f(q) - f(p)) equals M⁻¹(W - D) with M_ii = Σ_j W_ij, so L = D - W and mass = M give exactly the
 // same harmonic functions. Its mass is not an area: it is not a consistent Laplace–Beltrami operator
-// (math-notes §1 measured τ -35 % on random points); kept as the paper's baseline.
+// (docs/param.md measured τ -35 % on random points); kept as the paper's baseline.
 Laplacian umbrella_laplacian(const pointcloud::Cloud& cloud, int k = 12);
 
 struct RobustLaplacianOptions {
-  int k = 30;                     // neighbours of each local Delaunay fan (k = 12 leaves gaps, math-notes §1)
+  int k = 30;                     // neighbours of each local Delaunay fan (k = 12 leaves gaps, docs/param.md)
   double mollify = 1e-5;          // intrinsic mollification, as a fraction of the mean edge length
 };
 

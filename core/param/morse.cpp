@@ -216,7 +216,7 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
   m.maximum_point = m.maximum.front();
   if (options.tips) m.tips = add_tips(cloud, options.k, m);
 
-  // === Harmonic function with the paper's umbrella operator (param-core's symmetric form, weights 1/|e|
+  // === Harmonic function with the paper's umbrella operator (the symmetric form, weights 1/|e|
   // on the symmetrized graph). Its weights are positive, so f is a weighted mean of its neighbours off the
   // Dirichlet sets: no spurious extrema (discrete maximum principle), which is what topology needs. The
   // robust (cotan) operator is more accurate for the 1-forms but has no maximum principle.

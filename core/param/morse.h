@@ -32,7 +32,7 @@ struct MorseOptions {
   // 1-handle to the sublevel disk around that point, and its two descending separatrices close into a loop
   // through it that never touches a boundary: a basis of H1 of the surface with boundary (homology.h).
   bool interior_minimum = false;
-  int gradient_k = 16;   // neighbours of the least-squares tangent-plane gradient (param-core GradientOperator)
+  int gradient_k = 16;   // neighbours of the least-squares tangent-plane gradient (GradientOperator)
   IndexOptions index;    // candidate clustering and the rings that decide the index
   // tips: single-point Dirichlet sets grow into graph balls and the farthest points join the maximum as
   // balls of their own (morse.cpp, add_tips), so no protrusion holds f flat; the genus count stays exact.

@@ -1,5 +1,5 @@
 #pragma once
-// A parameterization cache (lua-api.md: p:save(path), ps.load_param(path, c)) and the .vtp export.
+// A parameterization cache (docs/API.md: p:save(path), ps.load_param(path, c)) and the .vtp export.
 //
 // The cache is a small binary file: a magic line, a format version, the fingerprint of the cloud it was
 // computed on (Cloud::fingerprint()) and its point count, then every field of Parameterization. Loading

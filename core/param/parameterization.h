@@ -49,7 +49,7 @@ struct Parameterization {
   std::vector<std::array<double, 2>> periods;   // of the chosen form on the homology basis: {re, im}
   double seconds = 0;
 
-  // === Added by param-core (measurements and provenance; the fields above are the contract)
+  // === Measurements and provenance (the fields above are the contract)
   std::vector<double> distortion;        // σ1/σ2 of the least-squares Jacobian per point (0: excluded, near a zero)
   double distortion_mean = 0, distortion_p95 = 0, distortion_max = 0;
   std::vector<std::vector<Vec3>> basis;  // the 2g + b - 1 basis 1-forms (harmonic, per point)

@@ -73,7 +73,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
                                       std::to_string(n));
     p.genus = int(cuts.size() / 2);
   } else if (loops.empty()) {
-    // Closed surface: genus and homology loops from the fair Morse function (param-topology).
+    // Closed surface: genus and homology loops from the fair Morse function.
     HomologyOptions h;
     h.operator_k = std::max(o.k, o.gradient_k);
     hb = homology_basis(cloud, lap, grad, h);
@@ -146,7 +146,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     throw Error("parameterize: the cloud is a closed genus-0 surface (a sphere): it has no holomorphic 1-form. "
                 "Open it with c:cut_hole (one hole maps to a rectangle, two to a periodic rectangle)");
   } else {
-    // Genus >= 1 with boundaries: the 2g + b - 1 loops and forms from homology_basis() (param-topology), the
+    // Genus >= 1 with boundaries: the 2g + b - 1 loops and forms from homology_basis(), the
     // level form's cylinders cut along its critical levels, the rims free parts of their sides (patches.h).
     require(o.corners.empty(), "parameterize: corners apply to disk-topology clouds (one boundary) only");
     require(o.integration == "least_squares",

@@ -3,7 +3,7 @@
 // the later stages call. Stages, each timed (ps::log::ScopedTimer; --verbose prints them, `seconds` and
 // `stage_seconds` keep them):
 //   1. Laplacian ("robust" | "umbrella") and the least-squares gradient stencils;
-//   2. topology: boundary loops (point-cloud stage), genus from the fair Morse function (param-topology);
+//   2. topology: boundary loops (point-cloud stage), genus from the fair Morse function;
 //   3. the 2g + b - 1 basis forms (harmonic functions of eq. 1 on Dirichlet sets / across cuts);
 //   4. their combination, the zeros, the integration to (θ1, θ2), the rectangle / fundamental domain;
 //   5. conformal factor λ and distortion σ1/σ2 from per-point least-squares Jacobians.

@@ -29,7 +29,7 @@
 // side.
 //
 // θ1 itself is the least-squares integral of ω1 on the surface cut along all 2g homology loops, with the
-// 2g periods as unknowns (param-core's integrate_least_squares); on each cylinder it is unwrapped along
+// 2g periods as unknowns (integrate_least_squares); on each cylinder it is unwrapped along
 // a spanning tree of the cylinder's neighbour graph (the cut crossings are counted, so the class of every
 // closing edge is known exactly: all of them must be ± the level circle's class, with zero θ2 period — the
 // check that the piece really is a cylinder of level curves).

@@ -1,5 +1,5 @@
 #pragma once
-// Periods of 1-forms on loops and the normalized period matrix (math-notes §2; Riemann bilinear relations:
+// Periods of 1-forms on loops and the normalized period matrix (docs/param.md; Riemann bilinear relations:
 // for a canonical homology basis (a_k, b_k) and holomorphic forms normalized by ∮_{a_k} φ_l = δ_kl, the
 // matrix Ω_kl = ∮_{b_k} φ_l is symmetric with positive-definite imaginary part). Computed from line
 // integrals along the traced loops, independently of how the forms were solved: a correctness check of

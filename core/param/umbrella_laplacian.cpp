@@ -15,7 +15,7 @@ Laplacian umbrella_laplacian(const pointcloud::Cloud& cloud, int k) {
   require(k >= 3, "umbrella laplacian: k must be at least 3");
   require(n > std::size_t(k), "umbrella laplacian: the cloud has " + std::to_string(n) + " points, fewer than k + 1");
   const pointcloud::Neighbours& nb = cloud.neighbours(k);
-  // The symmetrized kNN graph (math-notes §1): an edge when either point lists the other.
+  // The symmetrized kNN graph (docs/param.md): an edge when either point lists the other.
   std::vector<std::pair<std::uint64_t, double>> edges;
   edges.reserve(n * std::size_t(k));
   const std::vector<char> keep = same_sheet_neighbours(cloud, k);  // no edges between facing sheets

@@ -1,6 +1,6 @@
 #pragma once
 // Zero points of a holomorphic 1-form ω = (ω1, ω2 = *ω1) on the cloud (paper §3.2, "Locate their zero
-// points"; math-notes §2). A zero of multiplicity m is a saddle of the local integral θ1 with 2(m + 1)
+// points"; docs/param.md). A zero of multiplicity m is a saddle of the local integral θ1 with 2(m + 1)
 // sign changes of θ1(q) − θ1(p) around it, and ω1 winds −m times around it; on a closed genus-g surface
 // the multiplicities sum to 2g − 2 (Poincaré–Hopf), with b boundaries on which the harmonic functions are
 // constant to 2g − 2 + b. Found by index (core/param/critical_points.h), not by a small magnitude alone:

@@ -1,5 +1,5 @@
 #pragma once
-// Boundary points and ordered boundary loops of a point-sampled surface (math-notes §1): a point is on
+// Boundary points and ordered boundary loops of a point-sampled surface (docs/pointcloud.md): a point is on
 // the boundary when its tangent-projected neighbours leave an angular gap larger than a threshold;
 // boundary points are linked into loops through their neighbourhoods and ordered along the boundary.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Normal estimation with a consistent orientation (math-notes §1): PCA (plane) or jet (quadric) fitting
+// Normal estimation with a consistent orientation (docs/pointcloud.md): PCA (plane) or jet (quadric) fitting
 // over the k nearest neighbours, then orientation by minimum-spanning-tree propagation, which points the
 // normal of each component's highest point towards +z: outward on closed surfaces.
 #include <string>

@@ -1,4 +1,4 @@
-# Off-screen rendering (issue 4): OSMesa context + VTK, images, plots. Depends on common and io only.
+# Off-screen rendering: OSMesa context + VTK, images, plots. Depends on common and io only.
 find_library(PS_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_path(PS_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 

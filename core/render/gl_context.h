@@ -1,6 +1,6 @@
 #pragma once
 // The process's one off-screen GL context: an OSMesa core-profile context handed to a
-// vtkGenericOpenGLRenderWindow (overview.md, "Off-screen rendering on Debian's VTK"). It is created on the
+// vtkGenericOpenGLRenderWindow. It is created on the
 // first image a script asks for, counted as stage "gl_context" (so a test can assert that a scene that
 // writes no image never created one), reused for every later image, and resized per call.
 #include <initializer_list>

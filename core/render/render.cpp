@@ -559,7 +559,7 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
   int sides = mean_radius * px_per_unit >= kHexagonPixels ? 6 : 4;
   if (sides == 4)
     for (auto& r : radii) r *= std::cos(M_PI / 6) / std::cos(M_PI / 4);
-  // Seams on the surface (issue 3, the double torus's ragged band): the splats of two patches overlap by
+  // Seams on the surface: the splats of two patches overlap by
   // about a splat radius where they meet, each coloured or textured by its own patch (the checker's phase
   // jumps by the seam's translation), and the depth test mixed them per pixel. Each splat is clipped at the
   // bisector plane of every neighbour pair across a seam, so a fragment shows the side of its nearest

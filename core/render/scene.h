@@ -60,7 +60,7 @@ struct Camera {
   Vec3 position{0, -5, 2}, focal{0, 0, 0}, up{0, 0, 1};
 };
 
-// Mirrors the option table of ps.render (lua-api.md "Rendering").
+// Mirrors the option table of ps.render (docs/API.md "Rendering").
 struct ImageOptions {
   std::string file;             // .png, written atomically
   int width = 1024, height = 768;

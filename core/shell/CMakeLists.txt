@@ -1,5 +1,5 @@
 # ps_shell: the meshless Kirchhoff–Love shell (paper §4).
-# Discretization (shell-disc) is listed here; the mechanics (shell-mech) adds its sources from
+# Discretization is listed here; the mechanics adds its sources from
 # mechanics.cmake (target_sources), so the two lists never collide.
 add_library(ps_shell STATIC
   seam_map.cpp

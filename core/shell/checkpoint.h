@@ -1,5 +1,5 @@
 #pragma once
-// Shell checkpoints (lua-api.md: s:checkpoint(path) ; ps.restore(path): "resume a long run exactly").
+// Shell checkpoints (docs/API.md: s:checkpoint(path) ; ps.restore(path): "resume a long run exactly").
 //
 // A checkpoint does not store the discretization (shape values, quadrature, reference fit: megabytes that a
 // rebuild reproduces bit for bit); it stores what determines it and the state on it:

@@ -16,7 +16,7 @@
 //   O(1/α) in the constraints (docs/shell.md measures it against the multipliers).
 //
 // The factorization is kept: a linear model with a fixed time step factors once and only
-// back-substitutes per frame (math-notes §5).
+// back-substitutes per frame (docs/shell.md).
 #include <Eigen/Sparse>
 #include <memory>
 #include <string>

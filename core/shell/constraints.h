@@ -1,6 +1,6 @@
 #pragma once
 // Essential boundary conditions on a meshless shell (paper §4.1: "positional constraints ... as Lagrange
-// multipliers [38]"; math-notes §3). MLS is not interpolating (φ_J(x_I) ≠ δ_IJ), so conditions are imposed
+// multipliers [38]"; docs/shell.md). MLS is not interpolating (φ_J(x_I) ≠ δ_IJ), so conditions are imposed
 // on the *interpolated* field at material points: each condition is one linear row g·u = 0 over the nodal
 // dofs of the nodes active there.
 //
@@ -8,7 +8,7 @@
 // - clamp:    u(θ_p) = 0 and ∂u/∂n · ā3 = 0 with n the parameter direction across the edge (no rotation
 //             about the edge). The slope along the edge is not constrained: u = 0 along the edge already
 //             implies it, and collocating it too doubles the conditions on w and locks (docs/shell.md).
-// - symmetry: u(θ_p)·N = 0 and ∂u/∂s · ā3 = 0 with s the surface direction along N (benchmarks.md: a
+// - symmetry: u(θ_p)·N = 0 and ∂u/∂s · ā3 = 0 with s the surface direction along N (docs/shell.md: a
 //             rotation-free code needs both).
 //
 // Many points per node spacing make the rows (nearly) dependent, which would make the KKT matrix singular.

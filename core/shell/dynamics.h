@@ -1,5 +1,5 @@
 #pragma once
-// Implicit time integration of M ü + C u̇ + f_int(u) = f_ext(t) under G u = 0 (paper eq. 4–6; math-notes §5).
+// Implicit time integration of M ü + C u̇ + f_int(u) = f_ext(t) under G u = 0 (paper eq. 4–6; docs/shell.md).
 //
 // - backward_euler: v⁺ = (u⁺ − u)/Δt, a⁺ = (v⁺ − v)/Δt: first order, numerically dissipative (monotone
 //   energy decay: "very stable", as the paper wants for interaction).

@@ -1,6 +1,6 @@
 #pragma once
 // Kirchhoff–Love thin-shell energy at one quadrature point (paper §4 eq. 6; Cirak, Ortiz & Schröder 2000;
-// math-notes §4). The kernel sees only what the discretization hands it: the shape-function derivatives of
+// docs/shell.md). The kernel sees only what the discretization hands it: the shape-function derivatives of
 // the active nodes at the point and their positions. Nothing here knows about quadtrees or MLS.
 //
 // Position x(θ) = Σ_I φ_I(θ) x_I, so the five local vectors
@@ -49,7 +49,7 @@ struct ReferencePoint {
 // Throws ps::Error when the reference surface is degenerate at the point (a1 ∥ a2).
 ReferencePoint make_reference(const Local& y_ref, double nu);
 
-// Strains s = (α, β): α_αβ = ½(a_αβ − ā_αβ), β_αβ = b̄_αβ − b_αβ (math-notes §4), shear slots doubled.
+// Strains s = (α, β): α_αβ = ½(a_αβ − ā_αβ), β_αβ = b̄_αβ − b_αβ (docs/shell.md), shear slots doubled.
 Strains strains(const ReferencePoint& ref, const Local& y, Kinematics kin);
 
 // Energy per unit reference area at the point with its derivatives with respect to y.

@@ -1,6 +1,6 @@
 #pragma once
 // Isotropic linear-elastic shell material and its constitutive tensor in curvilinear coordinates
-// (math-notes §4; Cirak, Ortiz & Schröder 2000, eq. 14):
+// (docs/shell.md; Cirak, Ortiz & Schröder 2000, eq. 14):
 //   H^{αβγδ} = ν ā^{αβ} ā^{γδ} + ½(1 − ν)(ā^{αγ} ā^{βδ} + ā^{αδ} ā^{βγ}),
 // written here as a 3×3 matrix acting on Voigt strain vectors (e11, e22, 2 e12) so that
 //   H : e : e = eᵀ D e.

@@ -1,4 +1,4 @@
-# Mechanics of ps_shell (shell-mech): Kirchhoff–Love energy, assembly, conditions, loads, solvers, Shell.
+# Mechanics of ps_shell: Kirchhoff–Love energy, assembly, conditions, loads, solvers, Shell.
 target_sources(ps_shell PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/kirchhoff_love.cpp
   ${CMAKE_CURRENT_LIST_DIR}/assembly.cpp

@@ -197,7 +197,7 @@ MlsStatus mls_shape_fixed(const MlsOptions& options, const Vec2& theta, const st
   scale /= n;
   const double inv = 1.0 / scale;
 
-  // Basis shifted to θ and scaled by the mean support half width (conditioning, math-notes §3).
+  // Basis shifted to θ and scaled by the mean support half width (conditioning, docs/shell.md).
   s.P.resize(m, n);
   for (int k = 0; k < n; ++k) {
     const Vec2 d = (candidates[std::size_t(s.index[std::size_t(k)])].theta - theta) * inv;

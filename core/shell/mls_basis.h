@@ -1,6 +1,6 @@
 #pragma once
 // Moving-least-squares shape functions on the parameter plane (paper §4.1, eq. 7–8; Belytschko, Lu,
-// Gu 1994), with first and second θ-derivatives for the Kirchhoff–Love curvature (math-notes §3).
+// Gu 1994), with first and second θ-derivatives for the Kirchhoff–Love curvature (docs/shell.md).
 //
 //   φ_I(θ) = w_I(θ) pᵀ(θ) A⁻¹(θ) p(θ_I),   A(θ) = Σ_I w_I(θ) p(θ_I) p(θ_I)ᵀ
 //
@@ -21,7 +21,7 @@ namespace ps::shell {
 
 // Complete polynomial basis of the given order: 3, 6 or 10 monomials in (θ1, θ2).
 enum class Basis { linear = 1, quadratic = 2, cubic = 3 };
-// 1-D weight profiles in r = |Δθ| / half-width (math-notes §3); both are C² at r = 1.
+// 1-D weight profiles in r = |Δθ| / half-width (docs/shell.md); both are C² at r = 1.
 enum class Weight { quartic_spline, cubic_spline };
 
 int basis_size(Basis basis);               // m: 3, 6, 10

@@ -1,5 +1,5 @@
 #pragma once
-// Natural frequencies: K x = ω² M x on the constrained space G x = 0 (benchmarks.md "Dynamics").
+// Natural frequencies: K x = ω² M x on the constrained space G x = 0 (docs/shell.md "Dynamics").
 // Spectra's shift-invert generalized solver; the shifted inverse (K − σM)⁻¹ is applied through the same
 // KKT factorization as the static solve, which restricts the operator to the constrained space (the
 // directions the constraints remove map to ν = 0 and are never among the wanted ones).

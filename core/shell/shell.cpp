@@ -402,7 +402,7 @@ StepReport Shell::step(double dt, Integrator integrator) {
 }
 
 // One time step: refused while a restored shell waits for its scheduled loads; a divergence message also
-// names the last checkpoint (issue 5: "the checkpoint to resume from").
+// names the last checkpoint.
 StepReport Shell::advance(Dynamics& dyn, double dt, Integrator integrator) {
   require_no_pending("step");
   StepReport r;

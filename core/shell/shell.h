@@ -1,9 +1,9 @@
 #pragma once
 // The Shell: a parameterized point cloud turned into a meshless Kirchhoff–Love shell (paper §4), with its
-// conditions, loads, solvers and results. Mirrors `ps.shell{...}` of lua-api.md; scripting/wrap_shell.cpp
+// conditions, loads, solvers and results. Mirrors `ps.shell{...}` of docs/API.md; scripting/wrap_shell.cpp
 // is only glue over this class.
 //
-// What is built when (overview.md "skip what a scene doesn't need"): the discretization at construction;
+// What is built when: the discretization at construction;
 // the assembler (reference geometry, sparsity pattern) on the first solve; the mass matrix only for
 // dynamics and modes; the constraint reduction once per change of the conditions.
 #include <functional>

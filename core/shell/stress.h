@@ -1,5 +1,5 @@
 #pragma once
-// Stress resultants and face stresses at a point of the shell (math-notes §4):
+// Stress resultants and face stresses at a point of the shell (docs/shell.md):
 //   n = Eh/(1−ν²) H:α (membrane force per length),  m = Eh³/(12(1−ν²)) H:β (moment per length),
 //   σ(±h/2) = n/h ± 6 m/h².
 // Tensors are returned in the local orthonormal frame e1 = ā1/|ā1|, e2 = ā3 × e1 of the reference

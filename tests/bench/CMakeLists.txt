@@ -1,13 +1,13 @@
 # The benchmark programs under bench/: they print figures (docs/BENCHMARKS.md says how to run each) and are
 # not run by CI, but they are built with the tests so that they keep compiling.
 if(TARGET ps_param)
-  # pointshell vs CGAL's LSCM / discrete conformal map on the same disk model (issue 3 acceptance 5).
+  # pointshell vs CGAL's LSCM / discrete conformal map on the same disk model.
   add_executable(param_vs_cgal ${PROJECT_SOURCE_DIR}/bench/param_vs_cgal.cpp)
   target_link_libraries(param_vs_cgal PRIVATE ps_param CGAL::CGAL pointshell_warnings)
   target_compile_definitions(param_vs_cgal PRIVATE CGAL_EIGEN3_ENABLED POINTSHELL_TEST_DATA="${POINTSHELL_TEST_DATA}")
 endif()
 if(TARGET ps_shell_test_shapes)
-  # Frame time of the default scenario's cantilever, linear and nonlinear (issue 5 acceptance 7).
+  # Frame time of the default scenario's cantilever, linear and nonlinear.
   add_executable(shell_frame_timing ${PROJECT_SOURCE_DIR}/bench/shell_frame_timing.cpp)
   target_link_libraries(shell_frame_timing PRIVATE ps_shell ps_shell_test_shapes pointshell_warnings)
 endif()

@@ -1,4 +1,4 @@
-# The executable's behaviour as a user sees it: exit codes and messages (issue 2, acceptance 2 and 7).
+# The executable's behaviour as a user sees it: exit codes and messages.
 set(RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
@@ -56,7 +56,7 @@ if(TARGET ps_render)
   pointshell_cli_test(bad_render_range EXIT 1 STDERR "option range must have 2 numbers \\{min, max\\}" ARGS ${S}/bad_input.lua render_range)
 endif()
 
-# Bad input to the parameterization: what was found and what to try (issue 3 "Failure is explicit").
+# Bad input to the parameterization: what was found and what to try.
 if(TARGET ps_param)
   set(P ${S}/bad_param.lua)
   pointshell_cli_test(param_too_sparse EXIT 1 STDERR "the cloud has 200 points, too sparse for k = 30 neighbours \\(need at least 300\\); use a denser cloud or a smaller k" ARGS ${P} too_sparse)

@@ -1,4 +1,4 @@
--- Every bound function is documented in docs/API.md (lua-api.md: "checked by a test that every bound
+-- Every bound function is documented in docs/API.md (docs/API.md: "checked by a test that every bound
 -- function is documented"): a heading `### ps.name`, `### ps.sub.name` or `### Type:method` per function.
 local src = assert(os.getenv("POINTSHELL_SOURCE_DIR"), "POINTSHELL_SOURCE_DIR not set")
 local doc = assert(io.open(src .. "/docs/API.md")):read("a")

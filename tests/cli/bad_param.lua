@@ -1,4 +1,4 @@
--- Bad input to the parameterization (issue 3 "Failure is explicit"): each case must stop the script with a
+-- Bad input to the parameterization: each case must stop the script with a
 -- message saying what was found and what to try. Run as `pointshell bad_param.lua <case>`.
 local which = assert(arg[1], "usage: bad_param.lua <case>")
 local cases = {}

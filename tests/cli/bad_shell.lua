@@ -1,4 +1,4 @@
--- Shell requests a cloud cannot carry (issue 5 "bad input"): each must stop with a message, not run out of
+-- Shell requests a cloud cannot carry: each must stop with a message, not run out of
 -- memory. Run as `pointshell bad_shell.lua <case>`.
 local which = assert(arg[1], "usage: bad_shell.lua <case>")
 local cases = {}

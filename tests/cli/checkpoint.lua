@@ -1,4 +1,4 @@
--- s:checkpoint / ps.restore from a script (lua-api.md "s:checkpoint(path) ; ps.restore(path) -- resume a long
+-- s:checkpoint / ps.restore from a script (docs/API.md "s:checkpoint(path) ; ps.restore(path) -- resume a long
 -- run exactly"): with no argument a run of 20 steps equals 10 steps, a checkpoint, ps.restore(path) (the
 -- contract's one-argument form: cloud and parameterization come from the file) and 10 steps; "with_param" the
 -- same with ps.restore(path, p); otherwise one bad case (the CLI tests expect its message and exit code 1).

@@ -1,5 +1,5 @@
 -- A 100-frame run writes a .pvd series whose frames VTK's XML reader loads back with the right arrays
--- and values (issue 4, acceptance 3; the reader side is tested in tests/render/test_pvd.cpp).
+-- and values.
 local c = ps.shapes.plate{width = 1, height = 0.5, n = 1200}
 local s = ps.shell(ps.parameterize(c), {E = 7e10, nu = 0.33, thickness = 0.002, density = 2700, nodes = 120,
                                        nonlinear = false})

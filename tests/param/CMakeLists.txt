@@ -1,7 +1,7 @@
 pointshell_gtest(test_param_core
   SOURCES test_operators.cpp test_laplacian.cpp test_harmonic.cpp test_parameterize.cpp test_param_file.cpp
   LIBS ps_param)
-# param-topology: MLS projection, tracing, Morse function and genus, homology loops and cuts, zeros.
+# MLS projection, tracing, Morse function and genus, homology loops and cuts, zeros.
 pointshell_gtest(test_param_topology DATA
   SOURCES test_topology.cpp
   LIBS ps_param)
@@ -10,12 +10,12 @@ if(TARGET ps_shell)
   pointshell_gtest(test_param_patches_shell
     SOURCES test_patches_shell.cpp
     LIBS ps_param ps_shell)
-  # param-genus0: the genus-0 (bunny) and genus-2 patch decompositions through the shell discretization.
+  # The genus-0 (bunny) and genus-2 patch decompositions through the shell discretization.
   pointshell_gtest(test_param_genus0_shell DATA
     SOURCES test_genus0_shell.cpp
     LIBS ps_param ps_shell ps_test_bunny)
 endif()
-# param-genus0: the patch decomposition on genus 0 with b >= 3 and closed genus 2 (sides, seams, layout).
+# The patch decomposition on genus 0 with b >= 3 and closed genus 2 (sides, seams, layout).
 pointshell_gtest(test_param_patches DATA
   SOURCES test_patches.cpp
   LIBS ps_param ps_test_bunny)

@@ -1,4 +1,4 @@
-// The opened bunny's map itself, point by point (issue 3 acceptance 3): a conformal map stretches every short
+// The opened bunny's map itself, point by point: a conformal map stretches every short
 // step by its conformal factor, ds = λ |dθ|, so between neighbours |θ_j − θ_i| · λ / |x_j − x_i| stays near 1
 // (the step's direction and the points' offsets from the tangent plane spread it a little). A local defect
 // of θ — a few points off their neighbours by spacings — is an outlier of that ratio. Session 3 left one: 4–5

@@ -1,4 +1,4 @@
-// param-genus0: the patch decompositions through the shell stage (paper §4.2: supports that reach across
+// The patch decompositions through the shell stage (paper §4.2: supports that reach across
 // seams). The opened bunny's three rectangles discretize with the reference surface close to the cloud
 // everywhere (no material glued across a fold), and a static load case moves neighbouring points together;
 // the double torus discretizes at 1,600 nodes (a corner where a slice meets a top seam once left a node
@@ -111,14 +111,14 @@ TEST(Genus0Shell, DoubleTorusAt1600Nodes) {
   // Measured: 1,617 nodes, rms 0.026 % of the diagonal, largest error 0.043 (at a zero, where λ is
   // singular). 0.078 while the diagonal images could cross a side up to a support half width past an
   // interval that ends at a zero (a node of the far handle 1.07 away in space, 0.31 right of a zero on the
-  // big cylinder's top side; 0.14 in session 3 before the seam runs were split at side ends). With the corner
+  // big cylinder's top side; 0.14 before the seam runs were split at side ends). With the corner
   // search composing seams far from their intervals: rms 0.15 %, largest 0.4.
   EXPECT_LT(d.fit.relative_rms, 0.002);
   EXPECT_LT(d.fit.max, 0.06);
   EXPECT_GT(d.node_count(), 1400);
 }
 
-// param-rims: a torus with one and with two holes (genus 1, rims carrying zeros of the form: sides part free,
+// A torus with one and with two holes (genus 1, rims carrying zeros of the form: sides part free,
 // part glued) through the shell discretization: the supports reach across the glued parts only, every
 // cloud point is covered (partition of unity) and the reference surface fits the cloud.
 TEST(Genus0Shell, TorusWithHolesDiscretizes) {

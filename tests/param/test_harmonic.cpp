@@ -106,7 +106,7 @@ TEST(ParamHarmonic, PeriodicOnTheTorusGivesTheModulus) {
   EXPECT_EQ(s.pinned().size(), 1u);
   const Eigen::VectorXd f = s.solve_periodic(cut);
   const EdgeJumps J = jumps_from_cut(lap, cut);
-  // Energy of the unit-period function around the axis = τ (math-notes §1). Measured (docs/param.md):
+  // Energy of the unit-period function around the axis = τ (docs/param.md). Measured (docs/param.md):
   // +0.06 % at 5000 points, -0.01 % at 10,000, +0.014 % at 20,000; the bound leaves a 5x margin.
   EXPECT_NEAR(dirichlet_energy(lap, f, &J) / tau, 1.0, 0.003);
   // And f is 1 - u/2π up to a constant.

@@ -67,7 +67,7 @@ TEST(ParamLaplacian, UmbrellaIsSymmetricPsdOnTheSymmetrizedGraph) {
   const Laplacian lap = umbrella_laplacian(c, 12);
   EXPECT_EQ(lap.kind, "umbrella");
   expect_symmetric_psd_constant_null(lap);
-  // Its mass is Σ 1/|e|, not an area (math-notes §1): for 3000 points on area 79 it is far off.
+  // Its mass is Σ 1/|e|, not an area (docs/param.md): for 3000 points on area 79 it is far off.
   EXPECT_GT(std::abs(lap.mass.sum() / (4 * M_PI * M_PI * 2) - 1), 1.0);
 }
 

@@ -1,4 +1,4 @@
-// The whole parameterization on the generated shapes with known answers (issue 3 acceptance 1 and 4 at
+// The whole parameterization on the generated shapes with known answers (at
 // small sizes): developable shapes map isometrically (θ ∝ arc length), the hemisphere with a hole is an
 // annulus, the torus (with analytic cuts, so that this test checks the numerical core alone) gives τ.
 #include <gtest/gtest.h>

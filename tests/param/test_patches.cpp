@@ -1,4 +1,4 @@
-// param-genus0: the patch decomposition (paper §3.2 "From 1-form to parameters") on every topology it
+// The patch decomposition (paper §3.2 "From 1-form to parameters") on every topology it
 // serves — genus 0 with b >= 3 boundaries (pairs of pants, the opened bunny) and closed genus 2 — checked on
 // its own terms: each patch's θ is continuous inside it, the seams carry θ across, the patch rectangles
 // are disjoint in the plane and no point sits in the wrong patch.
@@ -245,7 +245,7 @@ TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
   const pointcloud::Cloud c = test::opened_bunny();
   auto p = param::parameterize(c);
   expect_genus0_cylinders(c, p, 3);
-  // The same map as the single slit chart of session 2 up to translations per patch: mean 1.133, p95 1.211.
+  // The same map as a single slit chart up to translations per patch: mean 1.133, p95 1.211.
   EXPECT_LT(p.distortion_mean, 1.18);
   EXPECT_LT(p.distortion_p95, 1.3);
   // The path-sum integration jumps on its tree's cut locus, which the cylinders are not unwrapped across:
@@ -261,7 +261,7 @@ TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
 }
 
 
-// === Genus >= 1 with boundaries (param-rims, session 4): the rims carry zeros of every closed form (with
+// === Genus >= 1 with boundaries: the rims carry zeros of every closed form (with
 // one boundary its flux through the rim is 0, so ∂θ2/∂ν changes sign along it). A rim is then part of the
 // critical level θ2 = 0: the cylinder sides there are partly free (the rim) and partly glued (the level
 // curves leaving the rim at its zeros).
@@ -384,7 +384,7 @@ TEST(RimPatches, TorusWithTwoHoles) {
 }
 
 // A sphere with 3 holes (genus 0, b = 3): the most uniform combination of the boundary forms put the zero
-// within 5 spacings of a rim ("0 zeros found by index", session 3). The combination is now chosen for the
+// within 5 spacings of a rim ("0 zeros found by index" otherwise). The combination is now chosen for the
 // decomposition: b − 2 zeros found, no cylinder thinner than 5 % of the range (here: one rim alone at 1).
 TEST(GenusZeroPatches, SphereWithThreeHoles) {
   auto c = shapes::sphere(1.0, shapes::Sampling{6000, 1});

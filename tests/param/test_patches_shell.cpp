@@ -1,4 +1,4 @@
-// param-topology: the genus-2 patch decomposition feeds the shell stage — quadtree nodes on every
+// the genus-2 patch decomposition feeds the shell stage — quadtree nodes on every
 // cylinder, supports across the seams (core/shell/seam_map), shape functions at every cloud point.
 #include <gtest/gtest.h>
 
@@ -31,7 +31,7 @@ TEST(PatchesShell, DiscretizeTheDoubleTorus) {
   EXPECT_LT(worst, 1e-8);
   // Measured: rms 0.057 (1.0 % of the bounding-box diagonal) at 403 nodes, 0.046 at 757, 0.037 at 927
   // (node spacing ≈ the tube radius 0.3 at 400 nodes). The largest error (0.7, near a corner of the big
-  // cylinder where its slice meets its top seam) does not shrink with more nodes: docs/param-topology.md.
+  // cylinder where its slice meets its top seam) does not shrink with more nodes: docs/topology.md.
   EXPECT_LT(d.fit.relative_rms, 0.02);
   std::printf("nodes %zu, fit rms %.3g (relative %.3g), max %.3g\n", d.nodes.size(), d.fit.rms, d.fit.relative_rms,
               d.fit.max);

@@ -1,5 +1,5 @@
-// param-topology: MLS projection, integral curves, critical points by index, the fair Morse function's
-// genus, homology loops and cuts, the torus modulus through param-core's periodic solver, zero points.
+// MLS projection, integral curves, critical points by index, the fair Morse function's
+// genus, homology loops and cuts, the torus modulus through the periodic solver, zero points.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -232,7 +232,7 @@ TEST(Homology, SymplecticBasis) {
   EXPECT_THROW(param::symplectic_basis(singular), Error);
 }
 
-// === The whole chain on a torus of revolution: loops → cuts → param-core's periodic forms → τ; no zeros.
+// === The whole chain on a torus of revolution: loops → cuts → the periodic forms → τ; no zeros.
 TEST(Homology, TorusLoopsGiveTheModulus) {
   auto c = shapes::torus(2.0, 1.0, {5000, 1});
   auto hb = homology_of(c, 16);
@@ -380,11 +380,11 @@ TEST(Patches, DoubleTorusCylindersAndSeams) {
   EXPECT_LT(worst, c.spacing());
 }
 
-// === knot1.off (libcgal-demo, 3,200 vertices, a trefoil tube ~0.1 wide at spacing 0.024; issue 3
-// acceptance 2: genus 1, 0 zeros). The k = 12 umbrella graph joined facing strands (χ = 1 came out); the fair
+// === knot1.off (libcgal-demo, 3,200 vertices, a trefoil tube ~0.1 wide at spacing 0.024:
+// genus 1, 0 zeros). The k = 12 umbrella graph joined facing strands (χ = 1 came out); the fair
 // Morse function retries with k = 8 and finds the torus. The homology forms then need the operators on one
 // sheet (same_sheet_neighbours: the 30-neighbour ball holds the tube's far wall) and loops closed along the
-// surface, not by a 3-D meeting test across the tube (session 2: periods 0.20, -0.62 instead of integers).
+// surface, not by a 3-D meeting test across the tube (that gave periods 0.20, -0.62 instead of integers).
 TEST(Morse, Knot1IsATorusWithTheSparserGraph) {
   pointcloud::Cloud c(io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/knot1.off").data.positions);
   auto m = param::fair_morse_function(c);
@@ -408,13 +408,13 @@ TEST(Homology, Knot1FormsHaveIntegerPeriodsAndNoZeros) {
 }
 
 // === The 8,000-point double torus, seed 2: one descending loop passes a lower saddle on both sides, and
-// point labels gave its cut 5 conflicting pairs (a clear error in session 2). Cuts by edge crossings.
+// point labels gave its cut 5 conflicting pairs (a clear error). Cuts by edge crossings.
 TEST(Patches, DoubleTorusSeed2WithEdgeCrossingCuts) {
   // Genus 2, 4 forms, 2 zeros; distortion measured 1.0061.
   expect_closed_map(param::parameterize(shapes::double_torus(1.0, 0.3, {8000, 2})), 2, 1.02);
 }
 
-// === Genus 1 with boundaries (issue 3: 2g + b − 1 forms): a torus with one and with two cut_hole holes. The
+// === Genus 1 with boundaries: a torus with one and with two cut_hole holes. The
 // Morse function with an interior minimum gives 2g + b − 1 saddles and loops through the minimum; their forms
 // are 0 on every boundary; the intersection form has rank 2g and a (b − 1)-dimensional radical (the loop
 // around a hole); every basis form has 2g − 2 + b zeros counting those on a rim as halves (doubled surface).
@@ -451,12 +451,12 @@ TEST(Homology, TorusWithHolesHas2gPlusBMinus1Forms) {
   }
 }
 
-// === femur.off (issue 3 acceptance 2, not met: its genus is not in its vertices). Each of the mesh's two
+// === femur.off. Each of the mesh's two
 // handles is a neck whose shortest non-trivial cycle is a non-face triangle of 3 vertices, edges 0.0029–0.0043
 // and 0.0009–0.0015: its vertices are among one another's 16 nearest neighbours (16th-neighbour distances
 // >= 0.0067), so every operator's neighbourhood spans the neck. The whole genus-1 piece fits in a ball of
 // radius 0.01. Ground truth, measured with the mesh in a throwaway driver
-// (docs/param-topology.md "femur.off"): cutting the mesh along the two triangles, capping one side and
+// (docs/topology.md "femur.off"): cutting the mesh along the two triangles, capping one side and
 // fan-filling the other gives a closed, oriented, embedded (CGAL: no self-intersection) genus-0 triangle mesh on
 // exactly the same 3,897 vertex positions (15 faces changed, new edges <= 0.0094). So no method that reads
 // only the points can return genus 2 here without returning it for that sphere too. The product must end in a

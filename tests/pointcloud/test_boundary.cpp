@@ -1,4 +1,4 @@
-// Boundary loops on generated shapes and on libcgal-demo's real models (issue 2, acceptance 4).
+// Boundary loops on generated shapes and on libcgal-demo's real models.
 #include <gtest/gtest.h>
 
 #include "core/io/read_points.h"

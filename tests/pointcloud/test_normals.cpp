@@ -1,4 +1,4 @@
-// Estimated normals agree with the analytic ones, sign included (issue 2, acceptance 5).
+// Estimated normals agree with the analytic ones, sign included.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Lazy stages on a cloud: nothing is computed that was not asked for (issue 2, acceptance 6).
+// Lazy stages on a cloud: nothing is computed that was not asked for.
 #include <gtest/gtest.h>
 
 #include <filesystem>

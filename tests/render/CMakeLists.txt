@@ -1,4 +1,4 @@
-# Rendering (issue 4). Each program runs without a display (ctest sets DISPLAY empty; the tests unset it).
+# Rendering. Each program runs without a display (ctest sets DISPLAY empty; the tests unset it).
 pointshell_gtest(test_render_surface SOURCES test_render_surface.cpp LIBS ps_scripting ps_render)
 pointshell_gtest(test_render_context SOURCES test_render_context.cpp LIBS ps_scripting ps_render)
 pointshell_gtest(test_render_domain SOURCES test_render_domain.cpp LIBS ps_render ps_pointcloud)
@@ -6,7 +6,7 @@ pointshell_gtest(test_render_plot SOURCES test_render_plot.cpp LIBS ps_render)
 pointshell_gtest(test_render_seams SOURCES test_render_seams.cpp LIBS ps_render ps_pointcloud)
 pointshell_gtest(test_pvd SOURCES test_pvd.cpp LIBS ps_io VTK::IOXML VTK::CommonDataModel)
 set(render_tests test_render_surface test_render_context test_render_domain test_render_plot test_render_seams test_pvd)
-if(TARGET ps_param)  # the checkerboard of a real parameterization (issue 4, acceptance 2)
+if(TARGET ps_param)  # the checkerboard of a real parameterization
   pointshell_gtest(test_render_param_domain SOURCES test_render_param_domain.cpp LIBS ps_scripting ps_render)
   list(APPEND render_tests test_render_param_domain)
   if(TARGET ps_shell)

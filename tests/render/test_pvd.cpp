@@ -1,4 +1,4 @@
-// Issue 4, acceptance 3: a 100-frame series writes a .pvd plus frames that VTK's own XML readers load
+// A 100-frame series writes a .pvd plus frames that VTK's own XML readers load
 // back with the right arrays and values (synthetic frames here; shells' run writes through the same
 // PvdWriter).
 #include <gtest/gtest.h>

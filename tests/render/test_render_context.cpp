@@ -1,4 +1,4 @@
-// Issue 4, acceptance 4 (first half): a scene that writes no image never creates a GL context; the
+// A scene that writes no image never creates a GL context; the
 // first image creates exactly one, and later images of other sizes reuse it. Its own program, so that
 // the process starts without a context.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-// Issue 4, acceptance 2: the domain view of a parameterized torus shows a checkerboard whose squares stay
+// The domain view of a parameterized torus shows a checkerboard whose squares stay
 // squares, measured in the rendered image. Here the parameterization is the analytic conformal one of
-// the torus of revolution (math-notes §2): θ = (u, w(v)), w(v) = 2r/√(R²−r²) · atan(√((R−r)/(R+r)) tan(v/2)),
+// the torus of revolution (docs/param.md): θ = (u, w(v)), w(v) = 2r/√(R²−r²) · atan(√((R−r)/(R+r)) tan(v/2)),
 // so the image can be checked against exact sizes; test_render_param_domain.cpp does the same on the
 // parameterization ps.parameterize computes from the points.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 4, acceptance 2, on real data: a script parameterizes a torus point cloud (ps.parameterize: genus,
+// On real data: a script parameterizes a torus point cloud (ps.parameterize: genus,
 // homology loops and 1-forms found from the points) and renders its parameter domain as a checkerboard;
 // the test measures the squares in the PNG. A conformal map keeps them square, and the domain's aspect
 // ratio is the torus's modulus Im τ = r/√(R²−r²) (0.577350 for R = 2, r = 1).
@@ -86,7 +86,7 @@ TEST(RenderShell, ConstraintAndForceMarkers) {
   EXPECT_GT(test::count_pixels(b, 0, 0, w, 360, pink), 30) << "no constraint balls";
   EXPECT_GT(test::count_pixels(b, 0, 0, w, 360, blue), 30) << "no force arrow";
 }
-// Issue 4 "Exports": s:export_domain writes the nodes at their θ and, as lines ParaView can threshold on,
+// Exports: s:export_domain writes the nodes at their θ and, as lines ParaView can threshold on,
 // every node's square support, the patch rectangle and the seams.
 TEST(ShellExport, DomainHasNodesSupportsAndPatches) {
   const std::string file = test::out_dir() + "/shell_domain.vtp";

@@ -1,4 +1,4 @@
-// Plots (issue 4): line charts written as PNG, log-log axes, clear errors for bad series.
+// Plots: line charts written as PNG, log-log axes, clear errors for bad series.
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"

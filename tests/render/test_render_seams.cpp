@@ -1,4 +1,4 @@
-// Splats at a seam (issue 3, the double torus's "ragged band"): where two patches meet, θ jumps by the
+// Splats at a seam: where two patches meet, θ jumps by the
 // seam's translation, so the checker phase jumps too. The splats of both sides overlap by about a splat
 // radius; each was textured in its own patch's coordinates and the depth test picked one or the other
 // per pixel, drawing a band of mixed phases instead of one sharp line. Here a cylinder is split into two

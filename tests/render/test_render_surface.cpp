@@ -1,4 +1,4 @@
-// Issue 4, acceptance 1: with DISPLAY unset, a script renders a sphere cloud coloured by height to a PNG
+// With DISPLAY unset, a script renders a sphere cloud coloured by height to a PNG
 // of the requested size; the PNG is decoded and checked (size, background, object colours, colour bar)
 // and compared with an expected image.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 # Shell stage tests: one gtest program per file (pointshell_gtest from tests/CMakeLists.txt).
-# Discretization tests (shell-disc) here; mechanics tests (shell-mech) in mechanics_tests.cmake.
+# Discretization tests here; mechanics tests in mechanics_tests.cmake.
 add_library(ps_shell_test_shapes STATIC analytic_param.cpp cantilever_plate.cpp)
 target_link_libraries(ps_shell_test_shapes PUBLIC ps_shell ps_pointcloud PRIVATE pointshell_warnings)
 

@@ -36,7 +36,7 @@ AnalyticShape exp_sector(double a, double b, int n, unsigned seed = 1);
 // θ = offset + x − 1, y (reflect = false) or θ = offset − (x − 1, y) (reflect = true: a point reflection,
 // seam rotation −I). Seam: patch 0 side θ1 max ↔ patch 1 side θ1 min (or max when reflected).
 AnalyticShape two_patch_plate(int n, bool reflect, unsigned seed = 1);
-// Torus of revolution (math-notes §2): θ = (u, w(v)), λ = R + r cos v, fundamental rectangle
+// Torus of revolution (docs/param.md): θ = (u, w(v)), λ = R + r cos v, fundamental rectangle
 // [0, 2π) × [−W/2, W/2), W = 2πr/√(R² − r²); two seams (θ1 max → min, θ2 max → min), four corners glued.
 AnalyticShape torus(double R, double r, int n, unsigned seed = 1);
 

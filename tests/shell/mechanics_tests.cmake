@@ -1,4 +1,4 @@
-# Mechanics tests (shell-mech): one gtest program per file.
+# Mechanics tests: one gtest program per file.
 foreach(t test_kirchhoff_love test_shell_plate test_shell_dynamics test_shell_roof test_shell_nonlinear test_shell_solvers
         test_shell_checkpoint)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

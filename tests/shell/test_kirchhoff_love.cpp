@@ -1,5 +1,5 @@
 // Kirchhoff–Love kernel: derivatives against finite differences, rigid-motion invariance, and the
-// flat-plate reduction (math-notes §4). Shape functions: the 9-node biquadratic Lagrange element on
+// flat-plate reduction (docs/shell.md). Shape functions: the 9-node biquadratic Lagrange element on
 // [-1, 1]², whose derivatives are exact polynomials, so the kernel is tested apart from the MLS code.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Checkpoints (core/shell/checkpoint.h; lua-api.md s:checkpoint / ps.restore: "resume a long run exactly"):
+// Checkpoints (core/shell/checkpoint.h; docs/API.md s:checkpoint / ps.restore: "resume a long run exactly"):
 // a run of N + M steps equals N steps, a checkpoint, a restore and M steps; bad files are clear errors.
 #include <gtest/gtest.h>
 
@@ -78,7 +78,7 @@ std::shared_ptr<const pointcloud::Cloud> shared_copy(const pointcloud::Cloud& c)
 
 // N steps, checkpoint, M steps; then restore, give the scheduled load again, M steps: the same state.
 // alone: the shell has its source, and the restore rebuilds the cloud and parameterization from the file alone
-// (lua-api.md's one-argument ps.restore(path)).
+// (docs/API.md's one-argument ps.restore(path)).
 void resume_exactly(bool nonlinear, Integrator integrator, int N, int M, double dt, bool alone = false) {
   const auto& c = cantilever();
   ShellOptions o = c.options(nonlinear, 120);

@@ -1,4 +1,4 @@
-// Mass and stiffness together (benchmarks.md "Dynamics"): natural frequencies of a simply supported
+// Mass and stiffness together (docs/shell.md "Dynamics"): natural frequencies of a simply supported
 // plate, energy conservation of undamped Newmark, monotone decay under backward Euler, one factorization
 // for a linear model with a fixed step, and divergence reported as an error.
 #include <gtest/gtest.h>

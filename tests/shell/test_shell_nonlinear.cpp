@@ -1,4 +1,4 @@
-// Geometric nonlinearity (benchmarks.md "Shell statics (geometrically nonlinear)", Sze, Liu & Lo 2004):
+// Geometric nonlinearity (docs/shell.md "Shell statics (geometrically nonlinear)", Sze, Liu & Lo 2004):
 // a cantilever strip rolled up by an end moment (analytic tip position) and a cantilever under end shear.
 #include <gtest/gtest.h>
 
@@ -71,7 +71,7 @@ TEST(ShellNonlinear, CantileverRolledUpByEndMoment) {
   roll_up(env_int("PS_ROLL_PERCENT", 25) / 100.0, env_int("PS_ROLL_STEPS", 5));
 }
 
-// Half and full roll-up (benchmarks.md: M/M_max = 0.5 and 1.0, a closed circle), at the same load increment
+// Half and full roll-up (docs/shell.md: M/M_max = 0.5 and 1.0, a closed circle), at the same load increment
 // per step (0.05 M_max; 0.1 fails to converge in the first step). 160 nodes: measured 0.5 → tip (−12.01, 7.63),
 // 1.0 → (−11.971, −0.001), 207 Newton iterations, 10.8 s user on one core.
 TEST(ShellNonlinear, CantileverRolledUpHalfWay) { roll_up(0.5, 10); }

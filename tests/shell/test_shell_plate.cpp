@@ -1,4 +1,4 @@
-// Square plates under uniform load and a centre point load (benchmarks.md "Shell statics (linear)"),
+// Square plates under uniform load and a centre point load (docs/shell.md "Shell statics (linear)"),
 // through the whole chain: analytic plate parameterization → discretization → assembly → constraints →
 // KKT solve. Also: penalty against multipliers, patch test, bad input.
 #include <gtest/gtest.h>
@@ -139,7 +139,7 @@ TEST(ShellPlate, ClampedUniformLoad) {
   EXPECT_NEAR(w, w_ref, 5e-3 * w_ref);
   EXPECT_NEAR(M, M_ref, 1e-2 * M_ref);
   EXPECT_NEAR(Me, Me_ref, 4e-2 * std::abs(Me_ref));
-  // Reaction-scaled edge moment: +2.2 % / +0.67 % at 400 / 900 nodes (the 1 % bar of benchmarks.md).
+  // Reaction-scaled edge moment: +2.2 % / +0.67 % at 400 / 900 nodes (the 1 % bar of docs/shell.md).
   EXPECT_NEAR(Mr, Me_ref, 1e-2 * std::abs(Me_ref));
 }
 

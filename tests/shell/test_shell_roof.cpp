@@ -1,4 +1,4 @@
-// Scordelis–Lo roof (benchmarks.md): cylindrical panel R = 25, L = 50, half-angle 40°, t = 0.25, E = 4.32e8,
+// Scordelis–Lo roof (docs/shell.md): cylindrical panel R = 25, L = 50, half-angle 40°, t = 0.25, E = 4.32e8,
 // ν = 0, self weight 90 per area in −z, curved ends on rigid diaphragms (u_y = u_z = 0), straight edges free.
 // Reference: vertical displacement at the midpoint of a free edge 0.3006 (Kirchhoff–Love converged).
 // Whole model, analytic parameterization θ = (x, Rφ).
@@ -53,7 +53,7 @@ TEST(ShellRoof, ScordelisLoWithinHalfPercent) {
 
 namespace {
 
-// Pinched cylinder (benchmarks.md): R = 300, L = 600, t = 3, E = 3e6, ν = 0.3, two opposite radial loads
+// Pinched cylinder (docs/shell.md): R = 300, L = 600, t = 3, E = 3e6, ν = 0.3, two opposite radial loads
 // P = 1 at mid-length, ends on rigid diaphragms (u_x = u_y = 0: the two components in the diaphragm plane;
 // u_z and the rotation about the rim stay free). Reference radial displacement under the load 1.8282e-5.
 //
@@ -154,7 +154,7 @@ double env_double(const char* name, double fallback) {
 
 // Whole cylinder. Uniform nodes converge slowly from below (−26.8 % at 385 nodes, −10.3 % at 900, −4.4 % at
 // 1,600). Base 1,600 nodes + 3 levels of refinement at the loads (1,952 nodes) is −0.57 %: the 1 % bar
-// (benchmarks.md), 4.3 s CPU; the uniform 1,600-node model beside it is −4.4 %. Base 400 + 3 levels (697 nodes)
+// (docs/shell.md), 4.3 s CPU; the uniform 1,600-node model beside it is −4.4 %. Base 400 + 3 levels (697 nodes)
 // is −5.05 % (docs/BENCHMARKS.md):
 //   PS_PINCH_NODES=1600 PS_PINCH_LEVELS=3 build/tests/shell/test_shell_roof --gtest_filter=*Pinched*
 TEST(ShellRoof, PinchedCylinderRefinedAtTheLoads) {

@@ -1,4 +1,4 @@
-// The fast solver paths against the reference ones (issue 5 acceptance 7) and Newton in SI units:
+// The fast solver paths against the reference ones and Newton in SI units:
 // - null-space elimination + CHOLMOD gives the KKT (UMFPACK) displacement and reactions to 1e-10,
 //   statically and over a run of linear and nonlinear frames;
 // - the linear frame (factored once, back-substitution only) equals a Newton step on the same model;
