@@ -1,6 +1,7 @@
 -- 101: point clouds — generate, load, inspect, save.
 --   pointshell scripts/101_point_clouds.lua [model.off]
 -- Without an argument it uses libcgal-demo's bunny when the tests extracted it, else a generated sphere.
+-- Image: 101_cloud.png
 local data = os.getenv("POINTSHELL_TEST_DATA")
 local path = ps.args[1] or (data and data .. "/data/meshes/bunny00.off")
 
@@ -47,3 +48,4 @@ assert(own:count() == 100, "ps.cloud: expected the duplicate merged, got " .. ow
 local p50 = own:position(50)
 assert(math.abs(p50[1] - ring[50][1]) < 1e-15 and math.abs(p50[2] - ring[50][2]) < 1e-15)
 print(string.format("ps.cloud: %d points from a Lua list", own:count()))
+ps.render(c, {file = "out/101_cloud.png", width = 800, height = 600, title = "A loaded cloud, coloured by height"})

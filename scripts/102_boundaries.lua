@@ -1,6 +1,7 @@
 -- 102: boundary loops — detected on generated shapes, and opened on the bunny as in the paper's Fig. 4
 -- (two ear tips and the bottom: 3 boundaries, so 2 holomorphic 1-forms later).
 --   pointshell scripts/102_boundaries.lua [bunny00.off]
+-- Image: 102_bunny_boundaries.png
 local function loops(c) return #c:boundaries() end
 
 local shapes = {
@@ -30,3 +31,11 @@ assert(n == 3)
 opened:export("out/bunny_opened.vtp", {boundaries = true})
 opened:save("out/bunny_opened.ply")
 print("wrote out/bunny_opened.vtp (arrays: boundary, boundary_loop)")
+-- Seen from the front (+z), y up.
+local b = opened:bounds()
+local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
+local centre = {(b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2, (b.min[3] + b.max[3]) / 2}
+ps.render(opened, {file = "out/102_bunny_boundaries.png", color = "boundary", width = 800, height = 800,
+                   camera = {position = {centre[1] + 0.4 * size, centre[2] + 0.3 * size, centre[3] + 2.2 * size},
+                             focal = centre, up = {0, 1, 0}},
+                   title = "The bunny opened at the ear tips and the bottom: its 3 boundary loops"})

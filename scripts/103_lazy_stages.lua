@@ -1,4 +1,5 @@
 -- 103: lazy stages — a scene computes only what it asks for.
+-- Image: 103_sphere.png
 local c = ps.shapes.sphere{n = 2000}
 c:save("out/bare.xyz")                 -- with the generator's normals
 local f = assert(io.open("out/bare.xyz"))
@@ -26,3 +27,4 @@ assert(ps.stage_count("normals") == 1 + (before.normals or 0), "normals estimate
 loaded:boundaries{k = 30}
 assert(ps.stage_count("neighbours") == n0 + 2, "changing k recomputes the neighbours once")
 print("boundaries at k = 16 twice, then k = 30: neighbours computed twice, normals once")
+ps.render(c, {file = "out/103_sphere.png", width = 640, height = 480, title = "A 2,000-point sphere"})

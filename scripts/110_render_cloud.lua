@@ -2,6 +2,9 @@
 --   pointshell scripts/110_render_cloud.lua            writes out/110_*.png
 -- A sphere coloured by height with its colour bar, a torus from a chosen camera, and a log-log chart.
 -- The GL context is created by the first image and reused (stage counter "gl_context").
+-- Image: 110_sphere_height.png
+-- Image: 110_torus_x.png
+-- Image: 110_plot.png
 
 -- 1. Nothing rendered yet: no GL context.
 local sphere = ps.shapes.sphere{radius = 1, n = 20000}

@@ -3,6 +3,7 @@
 -- holomorphic 1-form is integrated to (θ1, θ2), and the modulus τ is read from its two periods:
 -- exact τ = r/√(R² − r²) (0.577350 for R = 2, r = 1), conformal factor max/min (R + r)/(R − r) = 3.
 --   pointshell scripts/201_torus_parameterization.lua [n] [robust|umbrella]
+-- Image: 201_torus_checkerboard.png
 local n = tonumber(ps.args[1]) or 6000
 local laplacian = ps.args[2] or "robust"
 local R, r = 2, 1
@@ -38,3 +39,4 @@ if laplacian == "robust" then
 end
 p:export("out/torus_param.vtp")
 print("wrote out/torus_param.vtp")
+ps.render(p, {file = "out/201_torus_checkerboard.png", width = 800, height = 600, color = "checkerboard"})

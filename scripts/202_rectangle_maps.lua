@@ -3,6 +3,7 @@
 -- developable ones map isometrically, so the rectangle's sides equal the surface's arc lengths; the
 -- hemisphere's zone between latitudes 0° and 60° has the Mercator modulus artanh(sin 60°)/(2π).
 --   pointshell scripts/202_rectangle_maps.lua
+-- Image: 202_hemisphere_checkerboard.png
 local function sides(p)
   local lo1, hi1, lo2, hi2 = math.huge, -math.huge, math.huge, -math.huge
   for i = 1, p:info().points do
@@ -38,4 +39,7 @@ for _, case in ipairs(cases) do
   assert(info.genus == 0, name .. ": wrong genus")
   assert(math.abs(err) < 0.01, name .. ": rectangle aspect off by more than 1 %")
   assert(d.mean < 1.01, name .. ": mean distortion above 1.01")
+  if name:match("^hemisphere") then
+    ps.render(p, {file = "out/202_hemisphere_checkerboard.png", width = 800, height = 600, color = "checkerboard"})
+  end
 end

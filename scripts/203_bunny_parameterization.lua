@@ -3,6 +3,7 @@
 -- with the most uniform combination of the two boundary forms; θ1, θ2 exported for ParaView.
 --   pointshell scripts/203_bunny_parameterization.lua [bunny00.off]
 -- The genus is found, not given: the fair Morse function has the 3 boundaries as extrema and 1 saddle (χ = 2).
+-- Image: 203_bunny_checkerboard.png
 local bunny = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/bunny.lua")()
 if not bunny then return end
 local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fig4.lua")(bunny)
@@ -24,3 +25,10 @@ assert(info.zeros == 1, "the combined form must have 2g - 2 + b = 1 zero")
 assert(d.mean < 1.18 and d.p95 < 1.3, string.format("distortion mean %.3f p95 %.3f above 1.18 / 1.3", d.mean, d.p95))
 p:export("out/bunny_param.vtp")
 print("wrote out/bunny_param.vtp (theta, lambda, distortion, zero, omega1, omega2, form1, form2)")
+-- Seen from the front (+z), y up, like the paper's figure.
+local b = opened:bounds()
+local size = math.sqrt((b.max[1] - b.min[1]) ^ 2 + (b.max[2] - b.min[2]) ^ 2 + (b.max[3] - b.min[3]) ^ 2)
+local centre = {(b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2, (b.min[3] + b.max[3]) / 2}
+ps.render(p, {file = "out/203_bunny_checkerboard.png", width = 800, height = 800, color = "checkerboard",
+              camera = {position = {centre[1] + 0.4 * size, centre[2] + 0.3 * size, centre[3] + 2.2 * size},
+                        focal = centre, up = {0, 1, 0}}})

@@ -1,6 +1,9 @@
 -- 204: images of a parameterization (ps.render on a Param): the checkerboard of (θ1, θ2) on the surface
 -- (squares stay square on a conformal map) and the parameter domain coloured by patch and by λ.
 --   pointshell scripts/204_param_images.lua
+-- Image: param_checkerboard.png
+-- Image: param_domain_patch.png
+-- Image: param_domain_lambda.png
 local c = ps.shapes.cylinder{radius = 1, length = 3, n = 3000}
 local p = ps.parameterize(c)
 ps.render(p, {file = "out/param_checkerboard.png", width = 640, height = 480})

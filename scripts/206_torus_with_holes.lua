@@ -5,6 +5,7 @@
 -- and partly glued to each other across the level curves that leave the rims at their zeros (docs/param.md
 -- "Genus >= 1 with boundaries"). The domain view shows the rectangle, its seams and the rim zeros.
 --   pointshell scripts/206_torus_with_holes.lua
+-- Image: torus_2_holes_domain.png
 for holes = 1, 2 do
   local c = ps.shapes.torus{R = 2, r = 1, n = 6000}:cut_hole({3, 0, 0}, 0.5)
   if holes == 2 then c = c:cut_hole({-3, 0, 0}, 0.5) end

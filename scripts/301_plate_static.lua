@@ -2,6 +2,8 @@
 -- The plate is parameterized by the real pipeline (ps.parameterize: a disk mapped to a rectangle), turned
 -- into a meshless Kirchhoff–Love shell, supported along its boundary and loaded by a pressure.
 -- Run:  pointshell scripts/301_plate_static.lua
+-- Image: plate_stress.png
+-- Image: plate_domain.png
 local a, t, E, nu, q = 1.0, 0.01, 1e7, 0.3, 1.0
 local D = E * t ^ 3 / (12 * (1 - nu ^ 2))
 

@@ -1,6 +1,7 @@
 -- 302: free vibration of a simply supported plate: natural frequencies against the exact π²(m² + n²), then
 -- an undamped Newmark run (energy conserved) with the time per frame of a linear model (factored once).
 -- Run:  pointshell scripts/302_plate_vibration.lua
+-- Image: 302_plate_displacement.png
 local a, t, E, nu, rho = 1.0, 0.01, 1e7, 0.3, 1000
 local D = E * t ^ 3 / (12 * (1 - nu ^ 2))
 local c = ps.shapes.plate{width = a, height = a, n = 2000, seed = 5}
@@ -31,3 +32,5 @@ print(string.format("Newmark: energy %.6g -> %.6g (relative change %.2e); %d nod
                     E0, E1, math.abs(E1 / E0 - 1), s:info().nodes, 1e3 * r.seconds / r.steps, r.factorizations))
 assert(math.abs(E1 / E0 - 1) < 1e-3, "Newmark energy drift")
 assert(r.factorizations == 0, "a linear model with a fixed dt factors once")
+ps.render(s, {file = "out/302_plate_displacement.png", color = "displacement", width = 800, height = 600,
+              title = "Free vibration: displacement after 110 Newmark steps"})

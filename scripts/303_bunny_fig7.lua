@@ -8,6 +8,8 @@
 --   pointshell scripts/303_bunny_fig7.lua [bunny00.off]
 -- Writes out/bunny_fig7_E5e7.pvd (+ frames) and out/bunny_fig7_E1e7.pvd, and the stress images
 -- out/bunny_fig7_E5e7.png, out/bunny_fig7_E1e7.png (and *_displacement.png).
+-- Image: bunny_fig7_E5e7.png
+-- Image: bunny_fig7_E1e7.png
 local bunny = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/bunny.lua")()
 if not bunny then return end
 local opened = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fig4.lua")(bunny)

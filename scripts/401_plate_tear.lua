@@ -3,6 +3,8 @@
 -- the load, nodes are inserted along it (Fig. 9b), the model is rebuilt each time it grows, and it arrests at
 -- the far edge. Writes the crack pattern in the parameter plane and the stress on the deformed surface.
 -- Run:  pointshell scripts/401_plate_tear.lua [out_dir]
+-- Image: plate_tear_stress.png
+-- Image: plate_tear_domain.png
 local out = arg and arg[1] or "."
 local W, t, E, nu, rho = 1.0, 0.01, 1e7, 0.3, 1000
 local sigma_c = 1e4                        -- critical stress (Pa)
