@@ -65,3 +65,21 @@ assert(stiff > 0 and soft > stiff, "the softer bunny must deform more, along the
 -- After 0.4 s of damped motion the ratio is not yet the static 5 (the soft bunny is slower: its frequencies are
 -- √5 lower): measured 3.5 (cubic, 433 nodes) to 4.8 (quadratic, 419 nodes, an earlier parameterization).
 assert(soft / stiff > 2 and soft / stiff < 7, "soft / stiff displacement ratio far from 5")
+
+-- Linear statics: the ear deflection scales exactly with 1 / E (the same model, two materials).
+local function static(E)
+  local s = ps.shell(p, {E = E, nu = 0.3, thickness = 0.01 * size, density = 1000, nodes = 440, basis = "cubic",
+                         nonlinear = false})
+  s:fix(bottom, "xyz")
+  s:force(ears, force)
+  s:solve_static()
+  local u = 0
+  for _, i in ipairs(ears) do u = u + s:displacement(i)[1] end
+  return u / #ears
+end
+local u_stiff, u_soft = static(5e7), static(1e7)
+print(string.format("static ear displacement: %.5g (E = 5e7), %.5g (E = 1e7), ratio %.6f", u_stiff, u_soft,
+                    u_soft / u_stiff))
+assert(math.abs(u_soft / u_stiff - 5) < 1e-6, "linear statics: the deflection must scale with 1 / E")
+-- The damped run has settled at its static deflection by t = 0.4 (measured within 0.01 %): within 2 %.
+assert(math.abs(stiff / u_stiff - 1) < 0.02, string.format("stiff bunny: %.4g after the run, static %.4g", stiff, u_stiff))
