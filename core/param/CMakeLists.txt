@@ -20,7 +20,21 @@ add_library(ps_param STATIC
   trace.cpp
   periods.cpp
   zeros.cpp
-  patches.cpp
+  patches/cylinders.cpp
+  patches/critical_levels.cpp
+  patches/form_candidates.cpp
+  patches/level_intervals.cpp
+  patches/cylinder_pieces.cpp
+  patches/unwrap.cpp
+  patches/cylinder_periods.cpp
+  patches/rectangles.cpp
+  patches/free_intervals.cpp
+  patches/seam_table.cpp
+  patches/layout.cpp
+  patches/output.cpp
+  patches/closed_surfaces.cpp
+  patches/genus0.cpp
+  patches/with_boundaries.cpp
   domain_lines.cpp
 )
 target_link_libraries(ps_param PUBLIC ps_pointcloud ps_io pointshell_suitesparse PRIVATE pointshell_warnings)

@@ -4,7 +4,7 @@
 // of θ — a few points off their neighbours by spacings — is an outlier of that ratio. Session 3 left one: 4–5
 // points on the bunny's flat base, next to its rounded edge, θ1 off by 1.6–1.9 spacings (docs/param.md). They
 // were filled by integrating ω1 from a neighbour where the gradient stencil straddles the edge, instead of
-// taking the conjugate function, which is smooth there (core/param/patches.cpp, cut_into_cylinders).
+// taking the conjugate function, which is smooth there (core/param/patches/unwrap.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
