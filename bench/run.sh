@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates docs/BENCHMARKS.md: every block
+# Regenerates docs/BENCHMARKS.md and docs/validation.md: every block
 #   <!-- bench NAME: COMMAND -->
 #   ...
 #   <!-- end NAME -->
@@ -10,15 +10,18 @@
 #   bash bench/run.sh --list       the names and commands
 set -euo pipefail
 cd "$(dirname "$0")/.."
-doc=docs/BENCHMARKS.md
-[[ -f $doc ]] || { echo "bench/run.sh: $doc not found" >&2; exit 1; }
-
-mapfile -t blocks < <(sed -n 's/^<!-- bench \([A-Za-z0-9_-]*\): \(.*\) -->$/\1\t\2/p' "$doc")
+docs=(docs/BENCHMARKS.md docs/validation.md)
+blocks=()
+for doc in "${docs[@]}"; do
+  [[ -f $doc ]] || continue
+  mapfile -t found < <(sed -n 's/^<!-- bench \([A-Za-z0-9_-]*\): \(.*\) -->$/\1\t\2/p' "$doc")
+  for f in "${found[@]}"; do blocks+=("$f"$'\t'"$doc"); done
+done
 if [[ ${1:-} == --list ]]; then printf '%s\n' "${blocks[@]}"; exit 0; fi
 declare -A wanted=()
 for name in "$@"; do wanted[$name]=1; done
 for name in "$@"; do
-  printf '%s\n' "${blocks[@]}" | cut -f1 | grep -qx -- "$name" || { echo "bench/run.sh: no benchmark '$name' in $doc" >&2; exit 2; }
+  printf '%s\n' "${blocks[@]}" | cut -f1 | grep -qx -- "$name" || { echo "bench/run.sh: no benchmark '$name' in ${docs[*]}" >&2; exit 2; }
 done
 
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
@@ -27,8 +30,7 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 machine="$(nproc) cores ($cpu), $(free -g | awk '/^Mem:/ {print $2}') GiB"
 
 for entry in "${blocks[@]}"; do
-  name=${entry%%$'\t'*}
-  command=${entry#*$'\t'}
+  IFS=$'\t' read -r name command doc <<< "$entry"
   if (( $# > 0 )) && [[ -z ${wanted[$name]:-} ]]; then continue; fi
   echo "bench/run.sh: $name: $command" >&2
   out=$(mktemp)
