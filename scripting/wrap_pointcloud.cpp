@@ -96,47 +96,51 @@ pointcloud::shapes::Sampling sampling(const Options& o, int default_n) {
   pointcloud::shapes::Sampling s;
   s.n = int(o.integer("n", default_n));
   s.seed = std::uint64_t(o.integer("seed", 1));
+  if (o.choice("sampling", "blue_noise", {"blue_noise", "random"}) == "random")
+    s.distribution = pointcloud::shapes::Sampling::Distribution::random;
+  s.grading = o.number("grading", 1);
+  s.noise = o.number("noise", 0);
   return s;
 }
 
 int l_sphere(lua_State* L) {
   return guarded(L, "ps.shapes.sphere", [&] {
-    Options o(L, 1, {"radius", "n", "seed"});
+    Options o(L, 1, {"radius", "n", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::sphere(o.number("radius", 1), sampling(o, 5000)));
     return 1;
   });
 }
 int l_torus(lua_State* L) {
   return guarded(L, "ps.shapes.torus", [&] {
-    Options o(L, 1, {"R", "r", "n", "seed"});
+    Options o(L, 1, {"R", "r", "n", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::torus(o.number("R", 2), o.number("r", 1), sampling(o, 5000)));
     return 1;
   });
 }
 int l_cylinder(lua_State* L) {
   return guarded(L, "ps.shapes.cylinder", [&] {
-    Options o(L, 1, {"radius", "length", "n", "seed"});
+    Options o(L, 1, {"radius", "length", "n", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::cylinder(o.number("radius", 1), o.number("length", 2), sampling(o, 5000)));
     return 1;
   });
 }
 int l_plate(lua_State* L) {
   return guarded(L, "ps.shapes.plate", [&] {
-    Options o(L, 1, {"width", "height", "n", "seed"});
+    Options o(L, 1, {"width", "height", "n", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::plate(o.number("width", 1), o.number("height", 1), sampling(o, 2000)));
     return 1;
   });
 }
 int l_hemisphere(lua_State* L) {
   return guarded(L, "ps.shapes.hemisphere", [&] {
-    Options o(L, 1, {"radius", "n", "hole_deg", "seed"});
+    Options o(L, 1, {"radius", "n", "hole_deg", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::hemisphere(o.number("radius", 1), o.number("hole_deg", 0), sampling(o, 5000)));
     return 1;
   });
 }
 int l_cylindrical_panel(lua_State* L) {
   return guarded(L, "ps.shapes.cylindrical_panel", [&] {
-    Options o(L, 1, {"radius", "length", "angle_deg", "n", "seed"});
+    Options o(L, 1, {"radius", "length", "angle_deg", "n", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::cylindrical_panel(o.number("radius", 25), o.number("length", 50),
                                                         o.number("angle_deg", 80), sampling(o, 3000)));
     return 1;
@@ -144,7 +148,7 @@ int l_cylindrical_panel(lua_State* L) {
 }
 int l_double_torus(lua_State* L) {
   return guarded(L, "ps.shapes.double_torus", [&] {
-    Options o(L, 1, {"R", "r", "n", "seed"});
+    Options o(L, 1, {"R", "r", "n", "seed", "sampling", "grading", "noise"});
     push_cloud(L, pointcloud::shapes::double_torus(o.number("R", 1), o.number("r", 0.3), sampling(o, 8000)));
     return 1;
   });

@@ -29,4 +29,5 @@ endforeach()
 
 add_subdirectory(cli)
 add_subdirectory(scripts)
+add_subdirectory(robustness)  # scan-like families of clouds with known topology
 add_subdirectory(bench)   # helpers of the bench/ programs

@@ -1,6 +1,9 @@
 #include "core/pointcloud/shapes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <functional>
 #include <random>
 
@@ -27,8 +30,52 @@ struct Surface {
 };
 
 void check_sampling(const Sampling& s, const char* what) {
-  require(s.n >= 10, std::string(what) + ": n must be at least 10 points (got " + std::to_string(s.n) + ")");
-  require(s.n <= 50000000, std::string(what) + ": n is too large");
+  const std::string w(what);
+  require(s.n >= 10, w + ": n must be at least 10 points (got " + std::to_string(s.n) + ")");
+  require(s.n <= 50000000, w + ": n is too large");
+  require(s.grading >= 1 && s.grading <= 100, w + ": grading must be in [1, 100] (got " + std::to_string(s.grading) + ")");
+  require(s.grading == 1 || s.distribution == Sampling::Distribution::random,
+          w + ": a graded density needs random sampling (blue noise is uniform)");
+  require(s.noise >= 0 && s.noise <= 2, w + ": noise must be in [0, 2] spacings (got " + std::to_string(s.noise) + ")");
+}
+
+// Boundary curves sampled at about the spacing h (fixed points: never removed, never moved along the curve).
+Points boundary_points(const Surface& surf, double h) {
+  Points out;
+  for (const auto& [curve, length] : surf.boundary) {
+    int m = std::max(3, int(std::lround(length / h)));
+    for (int i = 0; i < m; ++i) out.push_back(curve(double(i) / m));
+  }
+  return out;
+}
+
+// `count` i.i.d. points, uniform by area, or with a density rising linearly in x from 1 to `grading`
+// across the shape (rejection against the x range of a pilot sample).
+void add_random_points(const Surface& surf, std::size_t count, double grading, Rng& rng, Points& out) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  if (grading > 1)
+    for (int i = 0; i < 4000; ++i) {
+      double x = surf.sample(rng).x();
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  for (std::size_t kept = 0; kept < count;) {
+    Vec3 p = surf.sample(rng);
+    if (grading > 1) {
+      double t = std::clamp((p.x() - lo) / (hi - lo), 0.0, 1.0);
+      if (uniform(rng, 0, grading) > 1 + (grading - 1) * t) continue;
+    }
+    out.push_back(p);
+    ++kept;
+  }
+}
+
+// Gaussian noise of standard deviation `noise` mean spacings on every coordinate; the normals are dropped.
+Cloud add_noise(const Cloud& clean, double noise, Rng& rng) {
+  std::normal_distribution<double> nd(0, noise * clean.spacing());
+  Points p = clean.positions();
+  for (Vec3& q : p) q += Vec3(nd(rng), nd(rng), nd(rng));
+  return Cloud(std::move(p));
 }
 
 Cloud generate(const Surface& surf, const Sampling& s) {
@@ -37,16 +84,19 @@ Cloud generate(const Surface& surf, const Sampling& s) {
   // Spacing of a hexagonal lattice with n points on this area; boundary curves are sampled a little
   // denser than that since a boundary point has half the neighbours.
   double h = std::sqrt(2.0 * surf.area / (std::sqrt(3.0) * s.n));
-  Points cand;
-  for (const auto& [curve, length] : surf.boundary) {
-    int m = std::max(3, int(std::lround(length / h)));
-    for (int i = 0; i < m; ++i) cand.push_back(curve(double(i) / m));
-  }
+  Points cand = boundary_points(surf, h);
   std::size_t fixed = cand.size();
   require(fixed < std::size_t(s.n) / 2, "too few points for the boundary of this shape: increase n");
   std::size_t interior = std::size_t(s.n) - fixed;
-  for (std::size_t i = 0; i < kOversampling * interior; ++i) cand.push_back(surf.sample(rng));
-  std::vector<int> keep = eliminate_samples(cand, fixed, std::size_t(s.n), surf.area);
+  std::vector<int> keep;
+  if (s.distribution == Sampling::Distribution::random) {
+    add_random_points(surf, interior, s.grading, rng, cand);
+    keep.resize(cand.size());
+    std::iota(keep.begin(), keep.end(), 0);
+  } else {
+    add_random_points(surf, kOversampling * interior, 1, rng, cand);
+    keep = eliminate_samples(cand, fixed, std::size_t(s.n), surf.area);
+  }
   Points p, n;
   p.reserve(keep.size());
   n.reserve(keep.size());
@@ -54,7 +104,9 @@ Cloud generate(const Surface& surf, const Sampling& s) {
     p.push_back(cand[std::size_t(i)]);
     n.push_back(surf.normal(p.back()));
   }
-  return Cloud(std::move(p), std::move(n));
+  Cloud c(std::move(p), std::move(n));
+  if (s.noise > 0) return add_noise(c, s.noise, rng);
+  return c;
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // Generated point-sampled surfaces with analytic normals: near-uniform (blue-noise) sampling with exactly
 // n points and a seed. Open shapes carry their boundary curves sampled at the same spacing, so that
-// boundary conditions of shells sit on real edge points.
+// boundary conditions of shells sit on real edge points. Scan-like variants (i.i.d. random points, graded
+// density, Gaussian noise) test the pipeline on samplings it was not tuned on.
 #include <cstdint>
 
 #include "core/pointcloud/cloud.h"
@@ -9,8 +10,16 @@
 namespace ps::pointcloud::shapes {
 
 struct Sampling {
+  enum class Distribution { blue_noise, random };
   int n = 5000;
   std::uint64_t seed = 1;
+  // blue_noise: sample elimination (near-uniform); random: i.i.d. points, uniform by area (or by `grading`).
+  Distribution distribution = Distribution::blue_noise;
+  // Density ratio from the low-x end to the high-x end of the shape, linear in x (random sampling only).
+  double grading = 1;
+  // Standard deviation of the Gaussian noise added to every coordinate, in mean nearest-neighbour spacings
+  // of the clean sample. With noise the cloud carries no normals (they are estimated, as for a scan).
+  double noise = 0;
 };
 
 // Centred at the origin.

@@ -6,6 +6,9 @@ if(TARGET ps_param)
   target_link_libraries(param_vs_cgal PRIVATE ps_param CGAL::CGAL pointshell_warnings)
   target_compile_definitions(param_vs_cgal PRIVATE CGAL_EIGEN3_ENABLED POINTSHELL_TEST_DATA="${POINTSHELL_TEST_DATA}")
 endif()
+# The truth of a mesh from its faces (loops, genus, manifoldness) for the real-model scoring, bench/real_models.sh.
+add_executable(real_models_truth ${PROJECT_SOURCE_DIR}/bench/real_models_truth.cpp)
+target_link_libraries(real_models_truth PRIVATE CGAL::CGAL pointshell_warnings)
 if(TARGET ps_shell_test_shapes)
   # Frame time of the default scenario's cantilever, linear and nonlinear.
   add_executable(shell_frame_timing ${PROJECT_SOURCE_DIR}/bench/shell_frame_timing.cpp)
