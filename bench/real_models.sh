@@ -80,13 +80,11 @@ cmake --build build -j2 --target pointshell real_models_truth
 bench/real_models.sh build /tmp/cgal/data docs/real-models.md
 \`\`\`
 
-Commit $(git -C "$here" rev-parse --short HEAD), $(date -u +%Y-%m-%d).
+Commit $(git -C "$here" rev-parse --short HEAD), $(date -u +%Y-%m-%d), $(nproc) cores (shared: CPU times are upper bounds).
 
 ## Meshes
 
-$(count "$rows" right) of $scored manifold meshes right, $(count "$rows" "SILENTLY WRONG") silently wrong,
-$(count "$rows" "clear error") clear errors, $(count "$rows" crash) crashes or timeouts; $(count "$rows" "not manifold") of
-$meshes meshes are not manifold.${no_faces:+ Files without faces (point sets, no truth):$no_faces.}
+**$(count "$rows" right) of $scored manifold meshes right**, $(count "$rows" "SILENTLY WRONG") silently wrong, $(count "$rows" "clear error") clear errors, $(count "$rows" crash) crashes or timeouts. Not manifold (not scored): $(count "$rows" "not manifold") of $meshes.${no_faces:+ Files without faces (point sets, no truth):$no_faces.}
 
 | model | points | truth from | truth | loops found | pointshell | CPU s | class |
 | --- | --- | --- | --- | --- | --- | --- | --- |
@@ -96,7 +94,7 @@ EOF
 
 ## Point sets
 
-$(count "$points" right) of $(wc -l <"$points") right, $(count "$points" "SILENTLY WRONG") silently wrong.
+**$(count "$points" right) of $(wc -l <"$points") right**, $(count "$points" "SILENTLY WRONG") silently wrong.
 
 | model | points | truth from | truth | loops found | pointshell | CPU s | class |
 | --- | --- | --- | --- | --- | --- | --- | --- |
