@@ -3,7 +3,9 @@
 #include <memory>
 #include <string>
 
+#include "core/fracture/crack_curves.h"
 #include "core/fracture/fracture.h"
+#include "core/io/vtp.h"
 #include "scripting/lua_runtime.h"
 #include "scripting/module.h"
 #include "scripting/shell_object.h"
@@ -178,6 +180,22 @@ int l_fracture_frames(lua_State* L) {
   });
 }
 
+// s:export_cracks(path): the cracks on the deformed surface as 3-D polylines (.vtp, crack_curves.h), for
+// ParaView; → the number of crack pieces written. A shell without fracture is an error.
+int l_export_cracks(lua_State* L) {
+  return guarded(L, "Shell:export_cracks", [&] {
+    check_max_args(L, 2);
+    const std::string path = check_string(L, 2, "path");
+    ShellObject& obj = shell_object(L);
+    auto f = fracture_of(obj);
+    if (!f) throw ArgError("fracture is not on for this shell (call s:fracture{...} first)");
+    const auto curves = fracture::crack_curves(f->cracks(), *obj.shell);
+    io::write_vtp(path, fracture::crack_curve_data(curves));
+    lua_pushinteger(L, lua_Integer(curves.size()));
+    return 1;
+  });
+}
+
 }  // namespace
 
 void open_fracture(lua_State* L) {
@@ -198,6 +216,7 @@ void open_fracture(lua_State* L) {
   static const luaL_Reg methods[] = {{"fracture", l_fracture},
                                      {"cracks", l_cracks},
                                      {"fracture_frames", l_fracture_frames},
+                                     {"export_cracks", l_export_cracks},
                                      {nullptr, nullptr}};
   luaL_setfuncs(L, methods, 0);
   lua_pop(L, 2);

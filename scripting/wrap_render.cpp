@@ -32,6 +32,17 @@ render::Camera read_camera(lua_State* L, const Options& opt) {
     throw ArgError("camera must be \"auto\" or a table {position =, focal =, up =}");
   }
   Options c(L, -1, {"position", "focal", "up"});
+  if (!c.has("position") && !c.has("focal")) {  // {up = {..}}: automatic framing about that up axis
+    if (!c.has("up")) {
+      lua_pop(L, 1);
+      throw ArgError("camera table needs position and focal, or up (automatic framing)");
+    }
+    cam.up = c.vec3("up", Vec3::UnitZ());
+    cam.up_given = true;
+    lua_pop(L, 1);
+    if (!(cam.up.allFinite() && cam.up.norm() > 0)) throw ArgError("camera up must be a finite non-zero vector");
+    return cam;
+  }
   cam.automatic = false;
   if (!c.has("position") || !c.has("focal")) {
     lua_pop(L, 1);
@@ -56,7 +67,7 @@ int l_render(lua_State* L) {
       throw ArgError("cannot render a " + type + " (renderable: " + names + ")");
     }
     Options opt(L, 2, {"file", "width", "height", "color", "view", "camera", "colorbar", "title", "units",
-                       "checker_size", "isolines", "background", "antialias", "range", "clip"});
+                       "checker_size", "isolines", "background", "antialias", "range", "clip", "supports"});
     render::ImageOptions o;
     o.file = opt.string("file", "");
     if (o.file.empty()) throw ArgError("option file is required (a .png path)");
@@ -71,6 +82,7 @@ int l_render(lua_State* L) {
     o.isolines = int(opt.integer("isolines", o.isolines));
     o.background = opt.vec3("background", o.background);
     o.antialias = opt.boolean("antialias", o.antialias);
+    o.supports = opt.boolean("supports", o.supports);
     if (opt.push("range") != LUA_TNIL) {
       Vec2 r = check_vec2(L, -1, "option range", "{min, max}");
       lua_pop(L, 1);

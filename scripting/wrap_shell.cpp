@@ -601,7 +601,8 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
       scene.supports.emplace_back(n.theta - n.half_width, n.theta + n.half_width);
     }
     if (obj.domain_lines) scene.cracks = obj.domain_lines();
-    scene.default_color = "patch";
+    // Cracks read best over a plain light background (the patch rectangles are outlined anyway).
+    scene.default_color = scene.cracks.empty() ? "patch" : "solid";
   } else {
     const bool stress = req.color.empty() || req.color == "max_principal_stress" || req.color == "membrane" ||
                         req.color == "bending" || req.color == "principal_direction";
@@ -616,6 +617,12 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
       scene.points.add_vectors("displacement", disp);
     }
     scene.default_color = "max_principal_stress";
+    if (obj.domain_lines) {  // cracks: the splats are cut along them (render/scene.h)
+      scene.cuts = obj.domain_lines();
+      scene.cut_theta = obj.param->theta;
+      scene.cut_patch = obj.param->patch;
+      if (!scene.points.find("reference")) scene.points.add_vectors("reference", obj.cloud->positions());
+    }
     // Markers at the deformed positions; the arrows scaled by the renderer, pointing along the force.
     for (int i : obj.constrained) scene.markers.constraints.push_back(sh.position(i));
     for (const auto& f : obj.forces) {

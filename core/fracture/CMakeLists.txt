@@ -5,5 +5,6 @@ add_library(ps_fracture STATIC
   crack.cpp
   transparency.cpp
   fracture.cpp
-  fracture_checkpoint.cpp)
+  fracture_checkpoint.cpp
+  crack_curves.cpp)
 target_link_libraries(ps_fracture PUBLIC ps_shell ps_param ps_io ps_common PRIVATE pointshell_warnings)

@@ -65,7 +65,54 @@ const shell::SeamMap* CrackDomain::seam_at(int patch, int side, const Vec2& poin
   return nullptr;
 }
 
-Growth grow_back(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction, double length) {
+namespace {
+
+// The first point of the path p → q (sampled every capture/4, end included) that comes within `capture` of a
+// segment of another crack, or of the growing crack beyond 3·capture of arc behind its back tip: the path
+// parameter (0..1) and the nearest point on that segment; false if none.
+bool first_capture(const std::vector<Crack>& cracks, int index, int patch, const Vec2& p, const Vec2& q, double capture,
+                   double& at, Vec2& onto, int& met) {
+  if (!(capture > 0)) return false;
+  const double path = (q - p).norm();
+  const int samples = std::clamp(int(std::ceil(4 * path / capture)), 1, 256);
+  const double own_length = cracks[std::size_t(index)].length();
+  bool found = false;
+  at = 2;
+  for (int k = 0; k < int(cracks.size()); ++k) {
+    const Crack& o = cracks[std::size_t(k)];
+    double arc = 0;
+    for (const CrackPiece& piece : o.pieces) {
+      for (std::size_t i = 1; i < piece.points.size(); ++i) {
+        const Vec2 a = piece.points[i - 1], b = piece.points[i];
+        arc += (b - a).norm();
+        if (piece.patch != patch) continue;
+        if (k == index && own_length - arc < 3 * capture) continue;  // the tip's own recent path
+        const Eigen::AlignedBox2d box(a.cwiseMin(b), a.cwiseMax(b));
+        const Eigen::AlignedBox2d reach(p.cwiseMin(q) - Vec2::Constant(capture), p.cwiseMax(q) + Vec2::Constant(capture));
+        if (!box.intersects(reach)) continue;
+        for (int j = 1; j <= samples; ++j) {
+          const double t = double(j) / samples;
+          if (t >= at) break;
+          const Vec2 x = p + t * (q - p);
+          if (distance_to_segment(x, a, b) >= capture) continue;
+          const Vec2 e = b - a;
+          const double u = e.squaredNorm() > 0 ? std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+          at = t;
+          onto = a + u * e;
+          met = k;
+          found = true;
+          break;
+        }
+      }
+    }
+  }
+  return found;
+}
+
+}  // namespace
+
+Growth grow_back(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction, double length,
+                 double capture) {
   require(index >= 0 && index < int(cracks.size()), "fracture: crack " + std::to_string(index) + " does not exist");
   require(std::isfinite(length) && length >= 0, "fracture: growth length must be finite and ≥ 0");
   require(direction.allFinite() && direction.norm() > 0, "fracture: growth direction must be a non-zero vector");
@@ -110,6 +157,19 @@ Growth grow_back(std::vector<Crack>& cracks, int index, const CrackDomain& domai
       event = 2;
       side = e.side;
     }
+    double at = 1;
+    Vec2 onto = Vec2::Zero();
+    int caught = -1;
+    if (first_capture(cracks, index, patch, p, p + s_end * (q - p), capture, at, onto, caught)) {
+      // Joins the crack it came near: the tip ends on that crack's nearest point (a junction).
+      const Vec2 end = onto;
+      const double step = (end - p).norm();
+      if (step > 0) c.pieces.back().points.push_back(end);
+      g.length += step;
+      c.back = TipState::junction;
+      g.hit_crack = caught;
+      break;
+    }
     const Vec2 end = event == 2 ? e.point : Vec2(p + s_end * (q - p));
     const double step = (end - p).norm();
     if (step > 0) c.pieces.back().points.push_back(end);
@@ -142,12 +202,13 @@ Growth grow_back(std::vector<Crack>& cracks, int index, const CrackDomain& domai
   return g;
 }
 
-Growth grow_front(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction, double length) {
+Growth grow_front(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction,
+                  double length, double capture) {
   require(index >= 0 && index < int(cracks.size()), "fracture: crack " + std::to_string(index) + " does not exist");
   cracks[std::size_t(index)].reverse();
   Growth g;
   try {
-    g = grow_back(cracks, index, domain, direction, length);
+    g = grow_back(cracks, index, domain, direction, length, capture);
   } catch (...) {
     cracks[std::size_t(index)].reverse();
     throw;

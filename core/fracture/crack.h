@@ -60,9 +60,15 @@ struct Growth {
 // Grows the back tip of cracks[index] by `length` along `direction` (unit, in the tip's patch
 // coordinates): stops at the first other crack segment met (junction), at a free side (boundary), and
 // continues across seams into the neighbouring patch with the direction mapped by the seam's rotation.
-Growth grow_back(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction, double length);
+// With capture > 0, a tip whose path comes within `capture` (θ units) of a crack segment joins it there
+// (junction at the nearest point of that segment): two tips running toward each other a little apart, or a
+// tip passing alongside a crack, would otherwise leave a sliver of material thinner than the nodes resolve.
+// The tip's own crack counts beyond 3·capture of arc behind the tip.
+Growth grow_back(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction, double length,
+                 double capture = 0);
 // The same for the front tip.
-Growth grow_front(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction, double length);
+Growth grow_front(std::vector<Crack>& cracks, int index, const CrackDomain& domain, const Vec2& direction,
+                  double length, double capture = 0);
 
 // A crack segment as seen from one patch, with the arc lengths (θ units from the crack's front) at its
 // ends, for the transparency test (transparency.h). Segments of neighbouring patches near a seam are

@@ -160,14 +160,24 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       const BoxExit exit = exit_box(domain_.patches[std::size_t(patch)], tip, tip + 4 * ahead * out);
       if (exit.exits) probe = tip + std::min(1.0, exit.s) * ahead * out;
       shell::ShapeValues s;
+      char why[200];
       try {
         s = d.evaluate(patch, probe, 2);
       } catch (const Error&) {
+        std::snprintf(why, sizeof why, "fracture: crack %d's tip at patch %d, θ = (%.4g, %.4g): its probe lies outside the material",
+                      k, patch, tip.x(), tip.y());
+        log::detail(why);
         continue;
       }
       double sig = 0;
       Vec2 cdir;
-      if (!crack_direction(shell, s, sig, cdir) || sig < sc) continue;
+      const bool read = crack_direction(shell, s, sig, cdir);
+      if (!read || sig < sc) {
+        std::snprintf(why, sizeof why, "fracture: crack %d's tip at patch %d, θ = (%.4g, %.4g) rests: σ1 ahead %.3g × the threshold",
+                      k, patch, tip.x(), tip.y(), read ? sig / sc : 0.0);
+        log::detail(why);
+        continue;
+      }
       if (cdir.dot(out) < 0) cdir = -cdir;
       const double per_theta = cdir.norm();  // θ length per unit surface length
       // The tip turns by half the angle the principal direction ahead indicates, and at most 30° per step.
@@ -191,8 +201,13 @@ FractureFrame Fracture::update(shell::Shell& shell) {
         const BoxExit near = exit_box(domain_.patches[std::size_t(patch)], tip, tip + (len + 0.5 * ahead) * u);
         if (near.exits) len = std::max(len, near.s * (len + 0.5 * ahead) * (1 + 1e-9) + 1e-12);
       }
-      const Growth g = end == 0 ? grow_back(cracks_, k, domain_, cdir / per_theta, len)
-                                : grow_front(cracks_, k, domain_, cdir / per_theta, len);
+      // A tip passing within ¾ of an original cell of another crack (or of its own, well behind it) joins it:
+      // the ligament left between them is thinner than the nodes resolve. Measured on the notched open tube
+      // (500 nodes): the two tips of the hoop crack ran toward each other 0.36 of a cell apart, passed
+      // alongside, and the sliver between them left a Gauss point with a singular moment matrix.
+      const double capture = 0.75 * ahead;
+      const Growth g = end == 0 ? grow_back(cracks_, k, domain_, cdir / per_theta, len, capture)
+                                : grow_front(cracks_, k, domain_, cdir / per_theta, len, capture);
       if (g.length > 0) ++f.grown;
       if (g.state != TipState::active) ++f.arrested;
       f.seams_crossed += g.seams_crossed;
@@ -234,12 +249,17 @@ FractureFrame Fracture::update(shell::Shell& shell) {
     // selection's points overloads its corners; a pin's reaction is a point force), not the material's. Measured:
     // the notched plate pulled dynamically started cracks at the loaded edges' corners at 1.0 σc and at the
     // pinned mid-edge point at 1.3 σc, while its notch tip read 4.2 σc; the corner cracks then left shape functions
-    // with too few nodes. Cracks may still run into these zones; they do not start there.
+    // with too few nodes. The same holds along a held edge of any length (a fix or clamp): it restrains the
+    // Poisson contraction, an idealized support's stress. Measured on the open tube pulled from one rim with the
+    // other held (3,000 points, 260 nodes): a crack started 0.08 from the held rim at 1.02 σc, parallel to it,
+    // and the strip between the crack and the rim, half a cell wide, left points seeing one row of nodes
+    // (a singular moment matrix, no cell left to split). Cracks may still run into these zones; they do not
+    // start there.
     std::vector<char> loaded(n, 0);
     for (const shell::SetupCall& call : shell.setup_calls()) {
       using K = shell::SetupCall::Kind;
       const bool load = call.kind == K::force || call.kind == K::moment;
-      const bool pin = (call.kind == K::fix || call.kind == K::clamp || call.kind == K::symmetry) && call.points.size() <= 4;
+      const bool pin = call.kind == K::fix || call.kind == K::clamp || (call.kind == K::symmetry && call.points.size() <= 4);
       if (!load && !pin) continue;
       for (int pt : call.points) {
         const std::size_t q = std::size_t(pt);

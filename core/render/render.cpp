@@ -1,5 +1,7 @@
 #include "core/render/render.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkArrowSource.h>
@@ -427,6 +429,23 @@ vtkSmartPointer<vtkTextActor> title_actor(const std::string& text, int width, in
 
 }  // namespace
 
+Vec3 camera_up(const Points& points) {
+  if (points.size() < 3) return Vec3::UnitZ();
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : points) mean += p;
+  mean /= double(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
+  const Vec3 l = eig.eigenvalues().cwiseMax(0);
+  const double low = l[1] / std::max(l[0], 1e-300), high = l[2] / std::max(l[1], 1e-300);
+  if (!(std::max(low, high) >= 1.25)) return Vec3::UnitZ();
+  const Vec3 axis = eig.eigenvectors().col(low >= high ? 0 : 2);
+  int k = 2;
+  axis.cwiseAbs().maxCoeff(&k);
+  return Vec3::Unit(k);
+}
+
 void validate(const Scene& scene, const ImageOptions& o, bool need_file) {
   if (need_file) {
     require(!o.file.empty(), "file is required (a .png path)");
@@ -445,6 +464,8 @@ void validate(const Scene& scene, const ImageOptions& o, bool need_file) {
   require(scene.markers.force_points.size() == scene.markers.forces.size(),
           "force markers: points and vectors differ in number");
   require(std::isfinite(scene.splat_radius) && scene.splat_radius >= 0, "splat radius must be >= 0");
+  if (o.camera.automatic && o.camera.up_given)
+    require(finite(o.camera.up) && o.camera.up.norm() > 0, "camera up must be a finite non-zero vector");
   if (!o.camera.automatic) {
     const auto& c = o.camera;
     require(finite(c.position) && finite(c.focal) && finite(c.up), "camera vectors must be finite");
@@ -521,13 +542,23 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
     cam->SetPosition(center.x() + dx, center.y() + dy, diag * 2 + 1);
     renderer->ResetCameraClippingRange();
   } else {
-    // Oblique view from the front-right, slightly above, z up: shows depth and the top.
-    Vec3 dir = Vec3(0.55, -1.0, 0.55).normalized();
+    // Oblique view from the front-right, slightly above the up axis: shows depth and the top. In the frame
+    // (e1, e2, up) with e1 × e2 = up (x, y, z for z up) the camera lies along 0.55 e1 − e2 + 0.55 up.
+    const Vec3 up = o.camera.up_given ? Vec3(o.camera.up.normalized()) : camera_up(data.positions);
+    Vec3 e1 = Vec3::Zero();
+    {
+      int k = 0;
+      up.cwiseAbs().maxCoeff(&k);
+      e1[(k + 1) % 3] = up[k] < 0 ? -1 : 1;  // the next axis in cyclic order: (x, y, z) for z up, (z, x, y) for y up
+      e1 = (e1 - e1.dot(up) * up).normalized();
+    }
+    const Vec3 e2 = up.cross(e1);
+    Vec3 dir = (0.55 * e1 - 1.0 * e2 + 0.55 * up).normalized();
     double view_angle = 30.0;
     cam->SetViewAngle(view_angle);
     double half = std::tan(0.5 * view_angle * M_PI / 180.0);
     // Screen axes (dir points from the focal point to the camera).
-    Vec3 right = Vec3::UnitZ().cross(dir).normalized();
+    Vec3 right = up.cross(dir).normalized();
     Vec3 true_up = dir.cross(right);
     // Nearest distance at which every point (and marker) lies inside the free region, 10 % margin: a point
     // at depth z toward the camera and lateral offset x needs dist >= z + |x| / (tan(half angle) · extent).
@@ -547,7 +578,7 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
     cam->SetFocalPoint(focal.data());
     Vec3 pos = focal + dir * dist;
     cam->SetPosition(pos.data());
-    cam->SetViewUp(0, 0, 1);
+    cam->SetViewUp(up.data());
     renderer->ResetCameraClippingRange();
   }
 
@@ -576,6 +607,19 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
       seams = seam_sides(data.positions, nb, k_seams, patch, theta);
     }
   }
+  // Cracks on the surface: the splats of neighbours on two sides of a crack are clipped, whatever the field,
+  // each where the crack was on the undeformed surface (the "reference" array, if any), so the tear shows as a
+  // gap once its faces part.
+  if (!domain && !scene.cuts.empty()) {
+    require(scene.cut_theta.size() == data.positions.size() && scene.cut_patch.size() == data.positions.size(),
+            "crack cuts need θ and the patch of every point");
+    Points reference = data.positions;
+    if (const io::Array* r = data.find("reference"); r && r->components == 3)
+      for (std::size_t i = 0; i < reference.size(); ++i) reference[i] = Vec3(r->at(i, 0), r->at(i, 1), r->at(i, 2));
+    // Neighbours on the undeformed surface: once the faces part, a point's nearest ones across are farther.
+    const std::vector<int> nb_reference = nearest_neighbours(reference, k_seams);
+    seams = merge(seams, cut_sides(nb_reference, k_seams, scene.cut_theta, scene.cut_patch, scene.cuts, reference));
+  }
   auto splats = make_splats(data.positions, domain ? flat_normals : data.normals, radii, field.colors, Vec3::UnitZ(),
                             sides, &seams);
   if (domain && !scene.patch_rects.empty()) clamp_to_patches(splats, data.positions, scene.patch_rects);
@@ -595,10 +639,11 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
 
   if (domain) {
     renderer->AddActor(lines_actor(box_outlines(scene.patch_rects), {0.1, 0.1, 0.1}, 1.5, true, lift));
-    renderer->AddActor(lines_actor(box_outlines(scene.supports), {0.45, 0.45, 0.45}, 1.0, true, 1.5 * lift));
+    if (o.supports)
+      renderer->AddActor(lines_actor(box_outlines(scene.supports), {0.45, 0.45, 0.45}, 1.0, true, 1.5 * lift));
   }
   renderer->AddActor(lines_actor(polylines(scene.seams), {0.35, 0.35, 0.35}, 2.0, domain, 2 * lift));
-  renderer->AddActor(lines_actor(polylines(scene.cracks), {0.35, 0.0, 0.05}, 3.0, domain, 3 * lift));
+  renderer->AddActor(lines_actor(polylines(scene.cracks), {0.35, 0.0, 0.05}, 4.0, domain, 3 * lift));
   if (!scene.nodes.empty()) {
     Points at = scene.nodes;
     if (domain)

@@ -46,6 +46,12 @@ struct Scene {
   Points zeros;                                  // zero points of the 1-form: red dots
   std::vector<io::Polyline> seams;               // seams between patches: grey lines
   std::vector<io::Polyline> cracks;              // crack polylines: thick dark red lines
+  // Surface view: lines the surface is cut along (cracks), in the (θ1, θ2) plane of patch `tag`, with every
+  // point's θ and patch (cut_theta, cut_patch: one per point). The splats of two neighbours whose θ segment
+  // crosses a cut are clipped at their bisector plane, as at seams, so an opening tear shows as a gap.
+  std::vector<io::Polyline> cuts;
+  std::vector<Vec2> cut_theta;
+  std::vector<int> cut_patch;
   Markers markers;
 
   // === Labels and defaults (set by the provider; ImageOptions override them)
@@ -58,6 +64,9 @@ struct Scene {
 struct Camera {
   bool automatic = true;  // surface: bounding sphere seen obliquely from the front, z up; domain: from +z
   Vec3 position{0, -5, 2}, focal{0, 0, 0}, up{0, 0, 1};
+  // Automatic framing: the up axis of the view. up_given: `up` as set; otherwise chosen from the points'
+  // principal axes (camera_up, render.h).
+  bool up_given = false;
 };
 
 // Mirrors the option table of ps.render (docs/API.md "Rendering").
@@ -77,6 +86,7 @@ struct ImageOptions {
   double clip = 0;
   Vec3 background{1, 1, 1};
   bool antialias = true;        // FXAA (smooths splat and line edges; text is anti-aliased anyway)
+  bool supports = false;        // domain: draw the node supports (square outlines) over the points
 };
 
 // What render_png drew (tests and logs read it).

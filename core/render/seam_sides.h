@@ -16,6 +16,10 @@ namespace ps::render {
 struct SeamSides {
   std::vector<std::size_t> begin;  // n + 1 offsets into `across` (empty: no point has a pair)
   std::vector<int> across;         // the neighbours across a seam of each point, ascending
+  // Per pair (empty: none has one): how far toward its neighbour a point's splat reaches, NaN for the bisector.
+  // A crack's faces each reach as far as the crack was from them on the undeformed surface, so where they part
+  // the gap shows (cut_sides).
+  std::vector<double> reach;
 
   bool empty() const { return across.empty(); }
   const int* first(std::size_t i) const { return across.data() + begin[i]; }
@@ -29,5 +33,15 @@ struct SeamSides {
 // are made symmetric: j across i ⇔ i across j.
 SeamSides seam_sides(const Points& x, const std::vector<int>& nb, int k, const io::Array* patch,
                      const io::Array* theta);
+
+// The neighbour pairs (nb as above) of one patch whose θ segment crosses a cut polyline of that patch (a crack:
+// polylines in (θ1, θ2), tag = patch; theta and patch one per point), symmetric like seam_sides, each with its
+// reach: the distance from the point to the crossing on the undeformed surface (reference positions X, the
+// crossing's fraction of the θ segment times |X_j − X_i|).
+SeamSides cut_sides(const std::vector<int>& nb, int k, const std::vector<Vec2>& theta, const std::vector<int>& patch,
+                    const std::vector<io::Polyline>& cuts, const Points& reference);
+
+// Both sets of pairs (a or b may be empty; otherwise both are for the same points).
+SeamSides merge(const SeamSides& a, const SeamSides& b);
 
 }  // namespace ps::render

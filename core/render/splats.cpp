@@ -129,12 +129,19 @@ vtkSmartPointer<vtkPolyData> make_splats(const Points& points, const Points& nor
     poly.clear();
     for (int s = 0; s < kSides; ++s) poly.push_back(points[i] + radii[i] * (cs[std::size_t(s)] * t1 + sn[std::size_t(s)] * t2));
     if (clip)
-      for (const int* j = seams->first(i); j != seams->last(i) && poly.size() >= 3; ++j) {
-        const Vec3 d = points[std::size_t(*j)] - points[i];
+      for (std::size_t q = seams->begin[i]; q < seams->begin[i + 1] && poly.size() >= 3; ++q) {
+        const int j = seams->across[q];
+        const Vec3 d = points[std::size_t(j)] - points[i];
         if (!(d.norm() > 1e-9 * radii[i])) continue;  // a coincident point: no bisector
+        const double reach = seams->reach.empty() ? std::nan("") : seams->reach[q];
+        if (!std::isnan(reach)) {
+          // A crack: the face ends where the crack was, however far the other face has moved.
+          clip_polygon(poly, points[i] + reach * d.normalized(), d, scratch);
+          continue;
+        }
         // Each side reaches 4 % of the pair's distance past the bisector: two polygons ending on one line in
         // slightly different planes leave pixel-wide cracks that show the background.
-        clip_polygon(poly, 0.54 * points[std::size_t(*j)] + 0.46 * points[i], d, scratch);
+        clip_polygon(poly, 0.54 * points[std::size_t(j)] + 0.46 * points[i], d, scratch);
       }
     // The point itself is strictly on its own side of every bisector, so a clipped splat keeps an area
     // around it; fewer than 3 corners only for a degenerate radius: draw nothing.

@@ -88,6 +88,28 @@ TEST(CrackGeometry, BranchMeetsAnotherCrackAndStops) {
   EXPECT_EQ(cracks[0].point_count(), 2);
 }
 
+TEST(CrackGeometry, TipsPassingCloseJoinInsteadOfLeavingASliver) {
+  // Two tips running toward each other 0.04 apart (the hoop crack of a tube closing round its girth): with a
+  // capture distance of 0.08 the second joins the first at its nearest point instead of passing alongside.
+  const CrackDomain d = unit_square();
+  std::vector<Crack> cracks{crack(0, {Vec2(0.1, 0.50), Vec2(0.45, 0.50)}), crack(0, {Vec2(0.9, 0.54), Vec2(0.8, 0.54)})};
+  std::vector<Crack> free_run = cracks;
+  const Growth passing = grow_back(free_run, 1, d, Vec2(-1, 0), 0.6);
+  EXPECT_EQ(passing.state, TipState::active);    // without capture: parallel, it runs alongside
+  const Growth g = grow_back(cracks, 1, d, Vec2(-1, 0), 0.6, 0.08);
+  EXPECT_EQ(g.state, TipState::junction);
+  EXPECT_EQ(g.hit_crack, 0);
+  // Caught where its path first comes within 0.08 of the other crack's tip (x = 0.45 + √(0.08² − 0.04²)),
+  // sampled every capture/4 of the path: it ends on the other crack.
+  const Vec2 tip = cracks[1].back_point();
+  EXPECT_NEAR(tip.y(), 0.50, 1e-12);
+  EXPECT_NEAR(tip.x(), 0.45, 1e-12);
+  // Its own path does not catch it: a straight crack grown with capture stays active.
+  std::vector<Crack> alone{crack(0, {Vec2(0.1, 0.3), Vec2(0.2, 0.3)})};
+  EXPECT_EQ(grow_back(alone, 0, d, Vec2(1, 0), 0.5, 0.08).state, TipState::active);
+  EXPECT_NEAR(alone[0].back_point().x(), 0.7, 1e-12);
+}
+
 TEST(CrackGeometry, CrackCrossesTheSeamOfACylinder) {
   // Open cylinder R = 1: θ = (φ, z), φ ∈ [0, 2π), side θ1 max glued to θ1 min.
   const auto shape = shell::testing::open_cylinder(1.0, 2.0, 400);
