@@ -12,6 +12,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(POINTSHELL_TESTS "Build the tests" ON)
+option(POINTSHELL_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 # The optional pipeline stages to build (all by default). A developer working on one stage can leave
 # out the others: -DPOINTSHELL_STAGES="param".
 set(POINTSHELL_STAGES "param;shell;fracture;render" CACHE STRING "Pipeline stages to build after point clouds")
@@ -30,4 +31,8 @@ add_subdirectory(app)
 if(POINTSHELL_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(POINTSHELL_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

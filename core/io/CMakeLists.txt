@@ -2,9 +2,10 @@ add_library(ps_io STATIC
   point_data.cpp
   read_points.cpp
   read_cgal.cpp
+  ply_header.cpp
   read_text.cpp
-  read_vtk.cpp
+  read_obj.cpp
   vtp.cpp
   pvd.cpp)  # time series
 target_link_libraries(ps_io PUBLIC ps_common PRIVATE CGAL::CGAL
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry pointshell_warnings)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML pointshell_warnings)

@@ -13,7 +13,7 @@ void write_text_points(const std::string& path, const std::string& format, const
 // PLY (ascii/binary) through CGAL's point-set IO; writers for PLY, OFF and XYZ.
 PointData read_with_cgal(const std::string& path, const std::string& format);
 void write_with_cgal(const std::string& path, const std::string& format, const PointData& data);
-// OBJ vertices (and vertex normals) through VTK's reader.
+// OBJ vertices (and vertex normals), read by hand (read_obj.cpp).
 PointData read_obj(const std::string& path);
 
 }  // namespace ps::io

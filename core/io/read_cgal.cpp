@@ -3,12 +3,14 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/io/formats.h"
+#include "core/io/ply_header.h"
 
 namespace ps::io {
 
@@ -18,11 +20,12 @@ using PointSet = CGAL::Point_set_3<Kernel::Point_3, Kernel::Vector_3>;
 }  // namespace
 
 PointData read_with_cgal(const std::string& path, const std::string& format) {
+  require(format == "ply", "read_with_cgal reads PLY only");
+  check_ply_header(path, std::filesystem::file_size(path));  // CGAL trusts the header: check it first
   PointSet set;
   bool ok = false;
   std::ifstream in(path, std::ios::binary);
   require(bool(in), path + ": cannot be read");
-  require(format == "ply", "read_with_cgal reads PLY only");
   // CGAL prints parse errors on std::cerr; silence that: the message we throw says it.
   std::streambuf* old = std::cerr.rdbuf(nullptr);
   ok = CGAL::IO::read_PLY(in, set);

@@ -34,6 +34,10 @@ void validate_points(const PointData& data, const std::string& source) {
 
 std::size_t merge_duplicates(PointData& data) {
   const std::size_t n = data.positions.size();
+  if (n == 0) return 0;
+  Vec3 lo = data.positions[0], hi = lo;
+  for (const Vec3& p : data.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double tol = kDuplicateTolerance * (hi - lo).norm();
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   auto less = [&](int a, int b) {
@@ -44,13 +48,23 @@ std::size_t merge_duplicates(PointData& data) {
     return a < b;
   };
   std::sort(order.begin(), order.end(), less);
+  // In x order, a kept point drops the later points within tol of it (they lie within tol in x).
   std::vector<char> drop(n, 0);
   std::size_t dropped = 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if (data.positions[std::size_t(order[k])] == data.positions[std::size_t(order[k - 1])]) {
-      drop[std::size_t(order[k])] = 1;
-      ++dropped;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = std::size_t(order[k]);
+    if (drop[a]) continue;
+    const Vec3& p = data.positions[a];
+    for (std::size_t j = k + 1; j < n && data.positions[std::size_t(order[j])].x() - p.x() <= tol; ++j) {
+      const std::size_t b = std::size_t(order[j]);
+      if (!drop[b] && (data.positions[b] - p).norm() <= tol) {
+        // The one earlier in the file is kept.
+        drop[std::max(a, b)] = 1;
+        ++dropped;
+        if (b < a) break;
+      }
     }
+  }
   if (!dropped) return 0;
   PointData out;
   for (std::size_t i = 0; i < n; ++i) {

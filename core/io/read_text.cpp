@@ -2,6 +2,7 @@
 // line they cannot parse, "inf" or "nan" say, and return success with fewer points (measured:
 // tests/cli bad_inf); a point cloud reader must never shorten the data silently, so these parsers
 // report the file, the line and the problem instead.
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -74,8 +75,10 @@ PointData read_off(const std::string& path) {
   }
   require(nv >= 0, path + ": not a valid OFF file (negative vertex count)");
   PointData d;
-  d.positions.reserve(std::size_t(nv));
-  if (normals) d.normals.reserve(std::size_t(nv));
+  // The count is the file's word: reserve what a real file could hold, the loop finds out the rest.
+  const std::size_t expected = std::size_t(std::min<long long>(nv, 1 << 22));
+  d.positions.reserve(expected);
+  if (normals) d.normals.reserve(expected);
   const int need = 3 + (normals ? 3 : 0);
   for (long long i = 0; i < nv; ++i) {
     require(next(), path + ": not a valid OFF file, or truncated (the header promises " + std::to_string(nv) +

@@ -203,7 +203,9 @@ void build_elimination(const Sparse& G, int n, Sparse& Z, Sparse& Zt, std::vecto
       }
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Gd);
-    Eigen::MatrixXd Eg = -lu.solve(Gf);
+    // A group that fixes all its dofs has no free columns: no solve (Eigen's LU of a 0-column block binds a
+    // reference to a null pointer).
+    Eigen::MatrixXd Eg = Gf.cols() > 0 ? Eigen::MatrixXd(-lu.solve(Gf)) : Eigen::MatrixXd(mg, 0);
     require(Eg.allFinite(), what + ": degenerate constraints (cannot eliminate them)");
     const double cut = 1e-14 * std::max(Eg.size() > 0 ? Eg.cwiseAbs().maxCoeff() : 0.0, 1.0);  // a group may fix all its dofs
     Eg = Eg.unaryExpr([cut](double v) { return std::abs(v) < cut ? 0.0 : v; });

@@ -95,6 +95,15 @@ TEST(ReadPoints, DuplicatesMergedAndCounted) {
   d.positions.push_back(d.positions[3]);
   EXPECT_EQ(merge_duplicates(d), 3u);
   EXPECT_EQ(d.positions.size(), 50u);
+  // Within 1e-12 of the diagonal (about 3): merged, the first kept; 1e-9 apart: two points.
+  const Vec3 p = d.positions[5];
+  d.positions.push_back(p + Vec3(1e-12, -1e-12, 0));
+  d.positions.push_back(p + Vec3(0, 1e-9, 0));
+  d.positions.insert(d.positions.begin(), p + Vec3(0, 0, 2e-12));
+  EXPECT_EQ(merge_duplicates(d), 2u);
+  ASSERT_EQ(d.positions.size(), 51u);
+  EXPECT_EQ(d.positions[0], p + Vec3(0, 0, 2e-12));
+  EXPECT_EQ(d.positions.back(), p + Vec3(0, 1e-9, 0));
 }
 
 TEST(ReadPoints, RealModelsHaveTheirVertexCounts) {
