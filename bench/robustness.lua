@@ -27,7 +27,7 @@ for _, name in ipairs(families) do
     else
       -- The kind of failure: the message up to its first detail (numbers folded), or the whole wrong answer.
       local key = res.silent and ("SILENTLY WRONG: " .. res.message)
-                  or res.message:gsub("^ps%.parameterize: ", ""):gsub("[;(].*", ""):gsub("%-?%d[%d.e+-]*", "#")
+                  or res.message:gsub("^ps%.parameterize: ", ""):gsub("[;(].*", ""):gsub("%d[%d.]*", "#")
                                 :gsub("%s+$", "")
       row.failures[key] = (row.failures[key] or 0) + 1
     end
