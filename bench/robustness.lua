@@ -1,7 +1,8 @@
 -- Robustness benchmark: success rate per family of scan-like clouds (bench/robustness_families.lua: random
 -- sampling, Gaussian noise, graded density, holes of random radii, the bunny opened at jittered centres).
 --   pointshell bench/robustness.lua <meshes dir> <size: small | full> <first seed> <last seed> [family ...]
--- Prints one line per case, then one markdown row per family (docs/BENCHMARKS.md "Robustness").
+-- Prints one line per case (a failed case with its holes, to reproduce it), then one markdown row per family
+-- (docs/BENCHMARKS.md "Robustness").
 local meshes, size = ps.args[1], ps.args[2]
 local first, last = tonumber(ps.args[3]), tonumber(ps.args[4])
 assert(meshes and size and first and last, "usage: robustness.lua <meshes dir> <small|full> <first seed> <last seed> [family ...]")
@@ -31,8 +32,9 @@ for _, name in ipairs(families) do
                                 :gsub("%s+$", "")
       row.failures[key] = (row.failures[key] or 0) + 1
     end
-    print(string.format("%-22s seed %3d  %-4s %6.2f s CPU  %s", name, seed, res.ok and "ok" or "FAIL", cpu,
-                        res.ok and "" or ((res.silent and "SILENTLY WRONG: " or "") .. res.message)))
+    print(string.format("%-22s seed %3d  %-4s %6.2f s CPU  %s%s", name, seed, res.ok and "ok" or "FAIL", cpu,
+                        res.ok and "" or ((res.silent and "SILENTLY WRONG: " or "") .. res.message),
+                        (not res.ok and okm and truth.detail) and (" [" .. truth.detail .. "]") or ""))
     io.stdout:flush()
   end
   rows[#rows + 1] = row

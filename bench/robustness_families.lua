@@ -54,8 +54,12 @@ local function sphere_holes(seed, size)
     end
     if apart then holes[#holes + 1] = {centre = p, radius = r} end
   end
-  for _, q in ipairs(holes) do c = c:cut_hole(q.centre, q.radius) end
-  return c, {genus = 0, loops = 3}
+  local detail = {}
+  for _, q in ipairs(holes) do
+    c = c:cut_hole(q.centre, q.radius)
+    detail[#detail + 1] = string.format("r %.2f h at (%.3f, %.3f, %.3f)", q.radius / h, q.centre[1], q.centre[2], q.centre[3])
+  end
+  return c, {genus = 0, loops = 3, detail = "holes " .. table.concat(detail, ", ")}
 end
 
 -- bunny00.off opened at the two ear tips and the bottom (the centres of scripts/lib/fig4.lua), each centre
@@ -79,12 +83,14 @@ local function bunny_opened(seed, size, meshes)
   local bottom = c:position(c:nearest{(b.min[1] + b.max[1]) / 2, b.min[2], (b.min[3] + b.max[3]) / 2})
   local h = c:spacing()
   local u = rng(seed, 2)
-  local o = c
+  local o, detail = c, {}
   for _, centre in ipairs({ear1, ear2, bottom}) do
     local q = {centre[1] + u(-3, 3) * h, centre[2] + u(-3, 3) * h, centre[3] + u(-3, 3) * h}
-    o = o:cut_hole(o:position(o:nearest(q)), u(1.5, 10) * h)
+    local at, r = o:position(o:nearest(q)), u(1.5, 10) * h
+    o = o:cut_hole(at, r)
+    detail[#detail + 1] = string.format("r %.2f h at (%.4f, %.4f, %.4f)", r / h, at[1], at[2], at[3])
   end
-  return o, {genus = 0, loops = 3}
+  return o, {genus = 0, loops = 3, detail = string.format("h = %.4g, holes ", h) .. table.concat(detail, ", ")}
 end
 
 -- Families in report order (the blue-noise ones are the reference the others are compared with).

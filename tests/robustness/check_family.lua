@@ -9,7 +9,8 @@ local failed = {}
 for seed = first, last do
   local c, truth = family.make(seed, "small", meshes)
   local res = R.check(c, truth)
-  print(string.format("%s seed %d: %s", name, seed, res.ok and "ok" or res.message))
-  if not res.ok then failed[#failed + 1] = string.format("seed %d: %s", seed, res.message) end
+  local why = res.ok and "ok" or (res.message .. (truth.detail and (" [" .. truth.detail .. "]") or ""))
+  print(string.format("%s seed %d: %s", name, seed, why))
+  if not res.ok then failed[#failed + 1] = string.format("seed %d: %s", seed, why) end
 end
 assert(#failed == 0, name .. ": " .. #failed .. " of " .. (last - first + 1) .. " seeds failed:\n" .. table.concat(failed, "\n"))
