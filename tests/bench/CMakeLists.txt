@@ -9,6 +9,10 @@ endif()
 # The truth of a mesh from its faces (loops, genus, manifoldness) for the real-model scoring, bench/real_models.sh.
 add_executable(real_models_truth ${PROJECT_SOURCE_DIR}/bench/real_models_truth.cpp)
 target_link_libraries(real_models_truth PRIVATE CGAL::CGAL pointshell_warnings)
+add_test(NAME bench.real_models_truth
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:real_models_truth> -DMESHES=${POINTSHELL_TEST_DATA}/data/meshes
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_truth.cmake)
+set_tests_properties(bench.real_models_truth PROPERTIES FIXTURES_REQUIRED cgal_data)
 if(TARGET ps_shell_test_shapes)
   # Frame time of the default scenario's cantilever, linear and nonlinear.
   add_executable(shell_frame_timing ${PROJECT_SOURCE_DIR}/bench/shell_frame_timing.cpp)
