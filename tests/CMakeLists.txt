@@ -31,3 +31,5 @@ add_subdirectory(cli)
 add_subdirectory(scripts)
 add_subdirectory(robustness)  # scan-like families of clouds with known topology
 add_subdirectory(bench)   # helpers of the bench/ programs
+add_subdirectory(stress)  # crash safety of the outputs, determinism
+add_subdirectory(labels)  # the `slow` label (last: it names tests of the folders above)

@@ -8,6 +8,7 @@
 
 #include "core/common/error.h"
 #include "core/common/progress.h"
+#include "core/common/threads.h"
 
 namespace ps::pointcloud {
 
@@ -86,7 +87,7 @@ Neighbours compute_neighbours(const KdTree& tree, const Points& points, int k) {
   const bool tree_order = order.size() == n;
   // Queries are independent and the tree is read-only: large clouds split them over the cores (rows are
   // disjoint). The figures of docs/BENCHMARKS.md that say "one core" are process CPU time.
-  const unsigned threads = n < 20000 ? 1u : std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  const unsigned threads = worker_threads(n, 20000, 4);
   Progress progress("neighbours", n);
   auto query = [&](std::size_t from, std::size_t to, bool report) {
     std::vector<std::size_t> idx(kk);
@@ -120,7 +121,7 @@ RadiusNeighbours compute_radius_neighbours(const KdTree& tree, const Points& poi
   // in point order, so the result does not depend on the thread count.
   const auto& order = tree.impl_->tree.vAcc;
   const bool tree_order = order.size() == n;
-  const unsigned threads = n < 20000 ? 1u : std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  const unsigned threads = worker_threads(n, 20000, 4);
   struct Rows {
     std::vector<std::size_t> point, offset;  // which point, where its row starts in index/dist
     std::vector<int> index;
