@@ -171,7 +171,22 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       }
       double sig = 0;
       Vec2 cdir;
-      const bool read = crack_direction(shell, s, sig, cdir);
+      bool read = crack_direction(shell, s, sig, cdir);
+      // Below the threshold one original cell ahead: half as far (still beyond the transparent zone, s̄c = one
+      // refined cell). Where the over-stressed region is small against the cells the first probe misses it.
+      // Measured on the opened bunny at 300 nodes (original cells about a tenth of its size), its ear pulled
+      // away from the other: a crack started in the head at 1.11 σc and rested there for 26 steps reading
+      // 0.29-0.50 σc one cell ahead, while nodes beside its tip read 4 σc.
+      if (!read || sig < sc) {
+        const Vec2 near = tip + 0.5 * (probe - tip);
+        try {
+          double sig_near = 0;
+          Vec2 c_near;
+          if (crack_direction(shell, d.evaluate(patch, near, 2), sig_near, c_near) && sig_near >= sc)
+            sig = sig_near, cdir = c_near, read = true;
+        } catch (const Error&) {
+        }
+      }
       if (!read || sig < sc) {
         std::snprintf(why, sizeof why, "fracture: crack %d's tip at patch %d, θ = (%.4g, %.4g) rests: σ1 ahead %.3g × the threshold",
                       k, patch, tip.x(), tip.y(), read ? sig / sc : 0.0);
@@ -230,7 +245,12 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       const int base_leaf = base_tree_.locate(s.patch, s.theta);
       base[i] = base_leaf >= 0 ? base_tree_.cell(base_leaf).size.maxCoeff() : s.cell;
       if (!ok[i]) continue;
-      secondary[i] = distance_to_cracks(cv, s.patch, s.theta) < options_.exclusion * base[i];
+      const double to_crack = distance_to_cracks(cv, s.patch, s.theta);
+      // Within the capture distance of a crack a new one would join it at once: the site's stress is that crack's
+      // flank (measured on the opened bunny: a site 0.04 beside the tear read 5.5-7.3 σc and started a crack
+      // that joined it at both ends every step, eight in a row, relieving nothing).
+      if (to_crack < 0.75 * base[i]) continue;
+      secondary[i] = to_crack < options_.exclusion * base[i];
       ratio[i] = sigma[i] / (secondary[i] ? options_.secondary * sc : sc);
     }
     auto linked = [&](std::size_t i, std::size_t j, double cells) {
@@ -314,8 +334,11 @@ FractureFrame Fracture::update(shell::Shell& shell) {
       const int k = int(cracks_.size()) - 1;
       const Vec2 u = dir[std::size_t(best)].normalized();
       const double half = 0.5 * s.cell;
-      const Growth a = grow_back(cracks_, k, domain_, u, half);
-      const Growth b = grow_front(cracks_, k, domain_, -u, half);
+      // A new crack next to an existing one joins it as growth does (a branch; measured on the opened bunny: a
+      // secondary crack started beside the tear and the strip between them left a point seeing 4 nodes).
+      const double capture = 0.75 * base[std::size_t(best)];
+      const Growth a = grow_back(cracks_, k, domain_, u, half, capture);
+      const Growth b = grow_front(cracks_, k, domain_, -u, half, capture);
       f.arrested += (a.state != TipState::active) + (b.state != TipState::active);
       if (cracks_.back().point_count() < 2) {
         cracks_.pop_back();  // a site on a corner: nothing grew
