@@ -57,13 +57,8 @@ local r = s:run{dt = 0.002, steps = 120, on_frame = function(f)
   if not active and not stopped_at then stopped_at = f.index end
   return not (stopped_at and f.index >= stopped_at + 15)
 end}
-local cracks, frames = s:cracks(), s:fracture_frames()
-local crossings, cpu, started = 0, 0, 0
-for _, f in ipairs(frames) do
-  crossings = crossings + f.seams_crossed
-  cpu = cpu + f.cpu_seconds
-  started = started + f.initiated
-end
+local cracks = s:cracks()
+local crossings, cpu, started, frames = dofile((arg[0]:match("^(.*)/") or ".") .. "/lib/fracture_totals.lua")(s)
 print(string.format("%d steps, %d crack pieces, %d seam crossings, %d new cracks, nodes %d -> %d, %d fracture frames (%.3f s CPU each)",
                     r.steps, #cracks, crossings, started, n0, s:info().nodes, #frames, cpu / math.max(#frames, 1)))
 assert(stopped_at, "the crack did not stop: the tube did not part")

@@ -70,13 +70,8 @@ s:force(pulled, function(t) local f = t / ramp return {f * force[1], f * force[2
 s:fracture{threshold = sigma_c}
 local n0 = s:info().nodes
 local r = s:run{dt = 0.005, steps = full and 60 or 40}
-local cracks, frames = s:cracks(), s:fracture_frames()
-local crossings, cpu, started = 0, 0, 0
-for _, f in ipairs(frames) do
-  crossings = crossings + f.seams_crossed
-  cpu = cpu + f.cpu_seconds
-  started = started + f.initiated
-end
+local cracks = s:cracks()
+local crossings, cpu, started, frames = dofile(dir .. "/lib/fracture_totals.lua")(s)
 -- The tear's length on the surface: the exported 3-D crack curves.
 local count = s:export_cracks(out .. "/bunny_tear_cracks.vtp")
 print(string.format("%d steps, %d cracks (%d pieces), %d seam crossings, nodes %d -> %d, %d fracture frames (%.3f s CPU each)",
