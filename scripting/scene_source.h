@@ -19,6 +19,7 @@ namespace ps::lua {
 struct SceneRequest {
   render::View view = render::View::surface;
   std::string color;  // field name as given ("" = the builder's default, Scene::default_color)
+  int node = -1;      // `node` option (0-based): a Shell's "shape_function" field shows φ of this node
 };
 
 // Builds the scene of the object at stack index `idx` (absolute). Throws ps::Error (or ArgError) when the

@@ -67,7 +67,8 @@ int l_render(lua_State* L) {
       throw ArgError("cannot render a " + type + " (renderable: " + names + ")");
     }
     Options opt(L, 2, {"file", "width", "height", "color", "view", "camera", "colorbar", "title", "units",
-                       "checker_size", "isolines", "background", "antialias", "range", "clip", "supports"});
+                       "checker_size", "isolines", "background", "antialias", "range", "clip", "supports", "cells",
+                       "node"});
     render::ImageOptions o;
     o.file = opt.string("file", "");
     if (o.file.empty()) throw ArgError("option file is required (a .png path)");
@@ -82,7 +83,24 @@ int l_render(lua_State* L) {
     o.isolines = int(opt.integer("isolines", o.isolines));
     o.background = opt.vec3("background", o.background);
     o.antialias = opt.boolean("antialias", o.antialias);
-    o.supports = opt.boolean("supports", o.supports);
+    if (opt.push("supports") == LUA_TTABLE) {  // {i, j, ...}: those nodes' supports (1-based)
+      const lua_Integer n = luaL_len(L, -1);
+      if (n == 0) throw ArgError("option supports: an empty list (give node numbers, or true for all)");
+      for (lua_Integer k = 1; k <= n; ++k) {
+        lua_geti(L, -1, k);
+        if (!lua_isinteger(L, -1)) throw ArgError("option supports[" + std::to_string(k) + "] must be a node number");
+        const lua_Integer i = lua_tointeger(L, -1);
+        lua_pop(L, 1);
+        if (i < 1 || i > (lua_Integer(1) << 30)) throw ArgError("option supports[" + std::to_string(k) + "] must be >= 1");
+        o.support_nodes.push_back(int(i - 1));
+      }
+      lua_pop(L, 1);
+      o.supports = true;
+    } else {
+      lua_pop(L, 1);
+      o.supports = opt.boolean("supports", o.supports);
+    }
+    o.cells = opt.boolean("cells", o.cells);
     if (opt.push("range") != LUA_TNIL) {
       Vec2 r = check_vec2(L, -1, "option range", "{min, max}");
       lua_pop(L, 1);
@@ -97,6 +115,11 @@ int l_render(lua_State* L) {
     request.view = opt.choice("view", "surface", {"surface", "domain"}) == "domain" ? render::View::domain
                                                                                       : render::View::surface;
     request.color = o.color;
+    if (opt.has("node")) {
+      const int node = opt.integer("node", 1);
+      if (node < 1) throw ArgError("option node must be a node number >= 1");
+      request.node = int(node - 1);
+    }
     render::Scene scene = (*build)(L, 1, request);
     scene.view = request.view;
     if (opt.has("units")) {

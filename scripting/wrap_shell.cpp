@@ -425,6 +425,59 @@ int l_run(lua_State* L) {
   });
 }
 
+// φ_I at every cloud point (paper Fig. 6d): 0 outside the node's support.
+std::vector<double> shape_function_at_points(const Shell& sh, int node) {
+  const auto& d = sh.discretization();
+  if (node < 0) throw ArgError("color shape_function needs node = the node's number (1 .. " +
+                               std::to_string(d.node_count()) + ")");
+  if (node >= d.node_count())
+    throw ArgError("option node = " + std::to_string(node + 1) + ": the shell has " + std::to_string(d.node_count()) +
+                   " nodes");
+  std::vector<double> phi(d.cloud_points.size(), 0.0);
+  for (std::size_t p = 0; p < phi.size(); ++p) {
+    const auto& s = d.cloud_points[p];
+    for (int k = 0; k < s.size(); ++k)
+      if (s.nodes[std::size_t(k)] == node) phi[p] = s.N[k];
+  }
+  return phi;
+}
+
+// s:nodes(): the simulation nodes in the parameter domain (paper §4.2), 1-based patch.
+int l_nodes(lua_State* L) {
+  return guarded(L, "Shell:nodes", [&] {
+    check_max_args(L, 1);
+    const auto& nodes = self(L).discretization().nodes;
+    lua_createtable(L, int(nodes.size()), 0);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      lua_createtable(L, 0, 4);
+      set_field(L, "patch", nodes[i].patch + 1);
+      push_vec2(L, nodes[i].theta);
+      lua_setfield(L, -2, "theta");
+      push_vec2(L, nodes[i].half_width);
+      lua_setfield(L, -2, "half_width");
+      set_field(L, "cell_size", nodes[i].cell_size);
+      lua_rawseti(L, -2, lua_Integer(i + 1));
+    }
+    return 1;
+  });
+}
+
+// s:shape_function(i): φ_i at every cloud point (paper eq. 7, Fig. 6d), 0 outside node i's support.
+int l_shape_function(lua_State* L) {
+  return guarded(L, "Shell:shape_function", [&] {
+    check_max_args(L, 2);
+    const Shell& s = self(L);
+    const int node = check_index(L, 2, s.discretization().node_count(), "i");
+    const std::vector<double> phi = shape_function_at_points(s, node);
+    lua_createtable(L, int(phi.size()), 0);
+    for (std::size_t k = 0; k < phi.size(); ++k) {
+      lua_pushnumber(L, phi[k]);
+      lua_rawseti(L, -2, lua_Integer(k + 1));
+    }
+    return 1;
+  });
+}
+
 int l_displacement(lua_State* L) {
   return guarded(L, "Shell:displacement", [&] {
     check_max_args(L, 2);
@@ -582,7 +635,7 @@ int l_tostring(lua_State* L) {
 }
 
 // ps.render(s, ...): the deformed points coloured by stress or displacement, or the parameter domain with
-// the simulation nodes and their supports.
+// the simulation nodes, their supports and the quadtree cells.
 render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
   auto& obj = check_object<ShellObject>(L, idx, kShell, "object");
   if (!obj.shell) throw ArgError("object is not a valid Shell");
@@ -593,6 +646,7 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
     for (std::size_t i = 0; i < par.theta.size(); ++i) scene.points.positions.emplace_back(par.theta[i].x(), par.theta[i].y(), 0);
     std::vector<double> patch(par.patch.begin(), par.patch.end());
     scene.points.add_scalar("patch", patch);
+    scene.points.add_scalar("lambda", par.lambda);
     scene.points.add_vectors("position", obj.cloud->positions());
     for (const auto& pt : par.patches) scene.patch_rects.push_back(pt.domain);
     scene.seams = param::seam_lines(par);
@@ -600,6 +654,8 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
       scene.nodes.emplace_back(n.theta.x(), n.theta.y(), 0);
       scene.supports.emplace_back(n.theta - n.half_width, n.theta + n.half_width);
     }
+    const shell::Quadtree& tree = sh.discretization().tree;
+    for (int c : tree.leaves()) scene.cells.emplace_back(tree.cell(c).lo, tree.cell(c).lo + tree.cell(c).size);
     if (obj.domain_lines) scene.cracks = obj.domain_lines();
     // Cracks read best over a plain light background (the patch rectangles are outlined anyway).
     scene.default_color = scene.cracks.empty() ? "patch" : "solid";
@@ -635,6 +691,7 @@ render::Scene shell_scene(lua_State* L, int idx, const SceneRequest& req) {
       scene.markers.forces.push_back(v);
     }
   }
+  if (req.color == "shape_function") scene.points.add_scalar("shape_function", shape_function_at_points(sh, req.node));
   scene.title = "Shell";
   return scene;
 }
@@ -657,6 +714,8 @@ void open_shell(lua_State* L) {
                                      {"step", l_step},
                                      {"time", l_time},
                                      {"run", l_run},
+                                     {"nodes", l_nodes},
+                                     {"shape_function", l_shape_function},
                                      {"displacement", l_displacement},
                                      {"position", l_position},
                                      {"stress", l_stress},

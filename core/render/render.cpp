@@ -639,8 +639,22 @@ Image render_image(const Scene& scene, const ImageOptions& o, RenderInfo* info) 
 
   if (domain) {
     renderer->AddActor(lines_actor(box_outlines(scene.patch_rects), {0.1, 0.1, 0.1}, 1.5, true, lift));
-    if (o.supports)
+    if (o.cells)
+      renderer->AddActor(lines_actor(box_outlines(scene.cells), {0.3, 0.3, 0.3}, 1.0, true, 1.2 * lift));
+    if (!o.support_nodes.empty()) {
+      // Chosen supports (paper Fig. 8c): pink, green, then further colours, drawn thick.
+      static const Rgb palette[] = {{0.9, 0.2, 0.6}, {0.1, 0.7, 0.2}, {0.1, 0.4, 0.9}, {0.95, 0.6, 0.05}};
+      for (std::size_t k = 0; k < o.support_nodes.size(); ++k) {
+        const int i = o.support_nodes[k];
+        require(i >= 0 && i < int(scene.supports.size()),
+                "render: support of node " + std::to_string(i + 1) + " asked for, the scene has " +
+                    std::to_string(scene.supports.size()) + " nodes");
+        renderer->AddActor(lines_actor(box_outlines({scene.supports[std::size_t(i)]}), palette[k % 4], 3.0, true,
+                                       1.6 * lift));
+      }
+    } else if (o.supports) {
       renderer->AddActor(lines_actor(box_outlines(scene.supports), {0.45, 0.45, 0.45}, 1.0, true, 1.5 * lift));
+    }
   }
   renderer->AddActor(lines_actor(polylines(scene.seams), {0.35, 0.35, 0.35}, 2.0, domain, 2 * lift));
   renderer->AddActor(lines_actor(polylines(scene.cracks), {0.35, 0.0, 0.05}, 4.0, domain, 3 * lift));

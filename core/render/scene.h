@@ -42,7 +42,8 @@ struct Scene {
   // === Extras, in the view's coordinates (domain: the (θ1, θ2) plane, z ignored)
   std::vector<Eigen::AlignedBox2d> patch_rects;  // patch rectangles: thin black outlines (domain)
   Points nodes;                                  // simulation nodes: small black dots (domain)
-  std::vector<Eigen::AlignedBox2d> supports;     // node supports: grey square outlines (domain)
+  std::vector<Eigen::AlignedBox2d> supports;     // node supports, in node order: square outlines (domain)
+  std::vector<Eigen::AlignedBox2d> cells;        // quadtree leaf cells (paper Fig. 9a): thin outlines (domain)
   Points zeros;                                  // zero points of the 1-form: red dots
   std::vector<io::Polyline> seams;               // seams between patches: grey lines
   std::vector<io::Polyline> cracks;              // crack polylines: thick dark red lines
@@ -87,6 +88,10 @@ struct ImageOptions {
   Vec3 background{1, 1, 1};
   bool antialias = true;        // FXAA (smooths splat and line edges; text is anti-aliased anyway)
   bool supports = false;        // domain: draw the node supports (square outlines) over the points
+  // domain: draw only these supports (indices into Scene::supports), each in its own colour, their
+  // overlaps visible (paper Fig. 8c); empty: all of them in grey when `supports` is set.
+  std::vector<int> support_nodes;
+  bool cells = false;           // domain: draw the quadtree leaf cells (Scene::cells)
 };
 
 // What render_png drew (tests and logs read it).
