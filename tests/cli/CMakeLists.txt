@@ -38,7 +38,7 @@ pointshell_cli_test(bad_vtp EXIT 1 STDERR "ps.load: .*broken.vtp: cannot be read
 pointshell_cli_test(bad_obj EXIT 1 STDERR "ps.load: .*empty_obj.obj: the file holds no points" ARGS ${S}/bad_input.lua empty_obj)
 pointshell_cli_test(duplicates_merged EXIT 0 STDERR "dups.xyz: merged 2 duplicate points" STDOUT "count 3" ARGS ${S}/bad_input.lua duplicates)
 pointshell_cli_test(bad_argument_type EXIT 1 STDERR "bad_input.lua:[0-9]+: ps.load: path must be a string \\(got number\\)" ARGS ${S}/bad_input.lua wrong_argument_type)
-pointshell_cli_test(bad_unknown_option EXIT 1 STDERR "ps.shapes.torus: unknown option 'radius' \\(valid options: R, r, n, seed\\)" ARGS ${S}/bad_input.lua unknown_option)
+pointshell_cli_test(bad_unknown_option EXIT 1 STDERR "ps.shapes.torus: unknown option 'radius' \\(valid options: R, r, n, seed, sampling, grading, noise\\)" ARGS ${S}/bad_input.lua unknown_option)
 pointshell_cli_test(bad_integer_range EXIT 1 STDERR "ps.shapes.torus: option n is out of range \\(got 1099511627776, at most 2147483647\\)" ARGS ${S}/bad_input.lua integer_out_of_range)
 pointshell_cli_test(bad_choice EXIT 1 STDERR "ps.Cloud:estimate_normals: invalid method 'svd', expected one of: pca, jet" ARGS ${S}/bad_input.lua bad_choice)
 pointshell_cli_test(bad_index EXIT 1 STDERR "ps.Cloud:position: point index 0 is out of range 1..100" ARGS ${S}/bad_input.lua index_out_of_range)
