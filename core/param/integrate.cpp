@@ -254,22 +254,34 @@ Integral integrate_harmonic(const HarmonicSolver& solver, const GradientOperator
   }
   Eigen::VectorXd p = A.ldlt().solve(b);
   require(p.allFinite(), "integrate: the periods are not determined (a cut does not separate its loop)");
+  auto residual = [&](const Eigen::VectorXd& q) {
+    double r = 0, wsum = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Vec3 v = -omega[std::size_t(i)];
+      for (Eigen::Index c = 0; c < m; ++c) v += q[c] * dg[std::size_t(c)][std::size_t(i)];
+      const double w = weights.size() ? weights[i] : 1.0;
+      r += w * v.squaredNorm();
+      wsum += w;
+    }
+    return std::sqrt(r / wsum);
+  };
   if (!magnitudes.empty()) {
     require(magnitudes.size() == cuts.size(), "integrate: one period magnitude per cut");
-    for (Eigen::Index c = 0; c < m; ++c) p[c] = (p[c] >= 0 ? 1 : -1) * std::abs(magnitudes[std::size_t(c)]);
+    // The signs: those of the fit, or those of the given values, whichever fits ω better. The fit's can be
+    // wrong where ω is poor: on the bunny opened by holes of 5 spacings the fitted periods were 0.005 and
+    // 0.14 against fluxes of -1.53 and 1.68, and their signs left an rms residual of 3.4 against 1.0 for
+    // the fluxes' own.
+    Eigen::VectorXd fitted(m), given(m);
+    for (Eigen::Index c = 0; c < m; ++c) {
+      fitted[c] = (p[c] >= 0 ? 1 : -1) * std::abs(magnitudes[std::size_t(c)]);
+      given[c] = magnitudes[std::size_t(c)];
+    }
+    p = residual(given) < residual(fitted) ? given : fitted;
   }
   Integral out;
   out.theta = g * p;
   out.periods.assign(p.data(), p.data() + m);
-  double r = 0, wsum = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Vec3 v = -omega[std::size_t(i)];
-    for (Eigen::Index c = 0; c < m; ++c) v += p[c] * dg[std::size_t(c)][std::size_t(i)];
-    const double w = weights.size() ? weights[i] : 1.0;
-    r += w * v.squaredNorm();
-    wsum += w;
-  }
-  out.rms_residual = std::sqrt(r / wsum);
+  out.rms_residual = residual(p);
   return out;
 }
 

@@ -65,7 +65,8 @@ double dirichlet_energy(const Laplacian& lap, const Eigen::VectorXd& f, const Ed
 // e.g. the mass). The shape of θ then comes from the Laplacian alone; only the b - 1 periods are fitted.
 // Far more accurate than integrating a noisy ω near small boundary loops (docs/param.md).
 // magnitudes (optional): |p_c| known by other means (the discrete flux Σ_{i∈loop} (L θ1)_i of the conjugate
-// function through the loop the cut starts from, exact for the cotan operator); then only the signs are fitted.
+// function through the loop the cut starts from, exact for the cotan operator); the signs are the fit's or the
+// given values' own, whichever leaves the smaller residual.
 // Measured on a plate with two holes: the fitted periods come out 3 % low (ω is least accurate next to the
 // boundary loops, where it is largest), the fluxes are right (distortion p95 1.10 → see docs/param.md).
 Integral integrate_harmonic(const HarmonicSolver& solver, const GradientOperator& grad, const Points& omega,

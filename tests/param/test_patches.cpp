@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/io/read_points.h"
 #include "core/param/parameterize.h"
 #include "core/pointcloud/shapes.h"
 #include "tests/param/seam_residual.h"
@@ -260,6 +261,64 @@ TEST(GenusZeroPatches, OpenedBunnyIsThreeRectangles) {
   }
 }
 
+
+// The bunny opened by three holes of 0.02 of its diagonal (5.3 spacings) at the ear tips and the bottom, the
+// genus given. The bottom cylinder's conjugate came out with a wrong period sign (the fit of the periods
+// to ω is poor where ω is concentrated at small rims: 0.005 and 0.14 against fluxes of -1.53 and 1.68) and the
+// cylinder's period from ∫ω1 spread ±30 %: "the piece of 34975 points ... is not a cylinder". Now the
+// flux signs are kept when they fit ω better and the closing pairs read the labels' increment
+// (docs/param.md "Small holes").
+TEST(GenusZeroPatches, BunnyOpenedBySmallHoles) {
+  const pointcloud::Cloud bunny(
+      io::read_points(std::string(POINTSHELL_TEST_DATA) + "/data/meshes/bunny00.off").data.positions);
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < bunny.size(); ++i) box.extend(bunny.position(i));
+  const double size = box.diagonal().norm();
+  auto highest = [&](const Vec3* away) {
+    Vec3 best = Vec3::Zero();
+    double by = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < bunny.size(); ++i) {
+      const Vec3& q = bunny.position(i);
+      if ((!away || (q - *away).norm() > 0.2 * size) && q.y() > by) best = q, by = q.y();
+    }
+    return best;
+  };
+  const Vec3 ear1 = highest(nullptr), ear2 = highest(&ear1);
+  const double r = 0.02 * size;
+  const pointcloud::Cloud opened = bunny.cut_hole(ear1, r).cut_hole(ear2, r);
+  const Vec3 below(box.center().x(), box.min().y(), box.center().z());
+  const pointcloud::Cloud c = opened.cut_hole(opened.position(std::size_t(opened.nearest(below))), r);
+  ASSERT_EQ(c.boundaries().loops.size(), 3u);
+  param::ParamOptions o;
+  o.genus = 0;
+  const auto p = param::parameterize(c, o);
+  EXPECT_EQ(p.genus, 0);
+  EXPECT_EQ(p.boundaries, 3);
+  EXPECT_EQ(p.zeros.size(), 1u);
+  ASSERT_EQ(p.patches.size(), 3u);
+  // Every point in exactly one patch, inside its rectangle (the points do not fill the rectangles to a few
+  // spacings: λ varies by orders of magnitude, the body sits next to the critical level).
+  std::vector<int> seen(c.size(), 0);
+  for (std::size_t k = 0; k < p.patches.size(); ++k)
+    for (int i : p.patches[k].points) {
+      ++seen[std::size_t(i)];
+      EXPECT_EQ(p.patch[std::size_t(i)], int(k));
+      EXPECT_LT(p.patches[k].domain.exteriorDistance(p.theta[std::size_t(i)]), 1e-9);
+    }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(c.size()));
+  EXPECT_EQ(worst_overlap(p), 0.0);
+  // Each cylinder's slice sides glued whole; 3 rims free.
+  const auto len = side_lengths(p);
+  int rims = 0;
+  for (std::size_t k = 0; k < p.patches.size(); ++k) {
+    const Vec2 sz = p.patches[k].domain.sizes();
+    EXPECT_NEAR(len[k].slice, sz.y(), 1e-9 * sz.y());
+    rims += (len[k].top == 0) + (len[k].bottom == 0);
+  }
+  EXPECT_EQ(rims, 3);
+  // Holes of 5 spacings: the map is far from uniform (measured mean σ1/σ2 1.98).
+  EXPECT_LT(p.distortion_mean, 2.1);
+}
 
 // === Genus >= 1 with boundaries: the rims carry zeros of every closed form (with
 // one boundary its flux through the rim is 0, so ∂θ2/∂ν changes sign along it). A rim is then part of the

@@ -17,21 +17,29 @@ std::vector<double> cylinder_periods(const CutInput& in, const Graph& adj, const
   const std::size_t n = in.cloud.size(), np_ = std::size_t(pc.count);
   const int nc = int(in.cuts.size());
   const Points& x = in.cloud.positions();
-  const Points& w1 = form.w1;
   const double h = in.cloud.spacing();
   const std::vector<int>& label = pc.label;
   const std::vector<double>& T = uw.T;
   Eigen::VectorXd P1(nc), C2(nc);
   for (int c = 0; c < nc; ++c) P1[c] = form.p1[std::size_t(c)], C2[c] = form.c2[std::size_t(c)];
-  // The mismatch T_i + ∫_i^j ω1 − T_j on the neighbour pairs that close a cycle around the piece (0 on
-  // contractible cycles, ±P on the level circles). Measured without labels, then snapped to the integer
-  // combination of the global periods it is (with zero θ2 period: a level curve).
+  // The mismatch T_i + (increment i → j) − T_j on the neighbour pairs that close a cycle around the piece (0
+  // on contractible cycles, ±P on the level circles), then snapped to the integer combination of the global
+  // periods it is (with zero θ2 period: a level curve). The increment is the label-implied one,
+  // T1_j − T1_i − J_ij·P1, on the pairs the labels explain (LabelCheck; the others are left out): then the
+  // mismatch is exactly a combination of the periods. It was ∫ω1 (midpoint rule): on the bunny opened by
+  // holes of 5 spacings the bottom cylinder's 1,390 closing pairs then spread over 0.106-0.164 around its
+  // period 0.1507 (ω1 there is off by up to 10 spacings × |ω1|), and 838 of them counted as "not multiples
+  // of one"; with the labels' increment all 1,390 are 0.1507.
+  const LabelCheck consistent(in);
   std::vector<std::vector<double>> closing(np_);
   const double small = 10 * h * uw.w_median;
   for (std::size_t i = 0; i < n; ++i)
     for (int j : adj[i]) {
       if (label[std::size_t(j)] != label[i] || !lv.same_piece(int(i), j)) continue;
-      const double mis = T[i] + 0.5 * (w1[i] + w1[std::size_t(j)]).dot(x[std::size_t(j)] - x[i]) - T[std::size_t(j)];
+      if (!consistent(int(i), j)) continue;
+      const double step =
+          form.T1[Eigen::Index(j)] - form.T1[Eigen::Index(i)] - cut_jumps(in.cuts, int(i), j).cast<double>().dot(P1);
+      const double mis = T[i] + step - T[std::size_t(j)];
       if (std::abs(mis) > small) closing[std::size_t(label[i])].push_back(std::abs(mis));
     }
   std::vector<Eigen::VectorXi> combos;

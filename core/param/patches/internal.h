@@ -12,6 +12,7 @@
 //    lay_out              layout.cpp            the rectangles apart in the plane
 //    write_patches        output.cpp            θ, λ, patches, seams scaled so the mean λ is 1
 //  and the form's choice: form_candidates.cpp (integer combinations), critical_levels.cpp.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -136,6 +137,25 @@ struct Pieces {
   std::vector<int> interval;         // per piece: its interval
 };
 Pieces find_pieces(const CutInput& in, const Graph& adj, const Levels& lv);
+
+// Whether the cut labels of the neighbour pair i → j explain the difference of the global θ1 and θ2 (the
+// label-implied increment agrees with ∫ω, midpoint rule). The labels can be inconsistent in a few places
+// (where a loop's band folds, e.g. where the loop was closed), and an edge there would count a cut crossing
+// that is not one. A wrong label shifts the increment by a whole jump (P1 or C2 of one cut): the tolerance
+// is 0.5 spacing × |ω| there, and never below a quarter of the smallest jump. Without that floor, where |ω|
+// is far below its median (the body of a bunny opened by small holes lies near one level of θ2: ω1 there
+// disagrees with the differences of T1 by up to 10 spacings × |ω1|) the trees did not grow and θ1 was filled
+// by integrating ω1 (a piece's closing mismatches then spread ±30 % around its period).
+struct LabelCheck {
+  explicit LabelCheck(const CutInput& in);
+  bool operator()(int i, int j) const;
+  Eigen::VectorXd P1, C2;  // the cuts' jumps of θ1 and θ2
+  double w_median = 0;     // median |ω1|
+  double floor1 = std::numeric_limits<double>::infinity(), floor2 = std::numeric_limits<double>::infinity();
+
+ private:
+  const CutInput& in_;
+};
 
 // θ1 unwrapped on each piece: T = T1 − N·P1 with N the cut crossings along a spanning tree from its root.
 struct Unwrapped {

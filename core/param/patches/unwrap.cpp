@@ -18,6 +18,39 @@ Eigen::VectorXi cut_jumps(const std::vector<Cut>& cuts, int i, int j) {
   return v;
 }
 
+LabelCheck::LabelCheck(const CutInput& in) : in_(in) {
+  const LevelForm& form = in.form;
+  const std::size_t n = in.cloud.size();
+  const int nc = int(in.cuts.size());
+  P1.resize(nc);
+  C2.resize(nc);
+  for (int c = 0; c < nc; ++c) P1[c] = form.p1[std::size_t(c)], C2[c] = form.c2[std::size_t(c)];
+  std::vector<double> mag(n);
+  for (std::size_t i = 0; i < n; ++i) mag[i] = form.w1[i].norm();
+  std::nth_element(mag.begin(), mag.begin() + std::ptrdiff_t(n / 2), mag.end());
+  w_median = mag[n / 2];
+  // A wrong label shifts the label-implied increment by a whole jump of one cut: a quarter of the smallest
+  // is never noise.
+  for (int c = 0; c < nc; ++c) {
+    if (P1[c] != 0) floor1 = std::min(floor1, 0.25 * std::abs(P1[c]));
+    if (C2[c] != 0) floor2 = std::min(floor2, 0.25 * std::abs(C2[c]));
+  }
+  if (!std::isfinite(floor1)) floor1 = 0;
+}
+
+bool LabelCheck::operator()(int i, int j) const {
+  const LevelForm& form = in_.form;
+  const Points& x = in_.cloud.positions();
+  const Points& w1 = form.w1;
+  const double h = in_.cloud.spacing();
+  const Eigen::VectorXd J = cut_jumps(in_.cuts, i, j).cast<double>();
+  const Vec3 dx = x[std::size_t(j)] - x[std::size_t(i)];
+  const double d1 = form.T1[j] - form.T1[i] - J.dot(P1) - 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(dx);
+  const double d2 = form.F[j] - form.F[i] - J.dot(C2) - 0.5 * (form.w2[std::size_t(i)] + form.w2[std::size_t(j)]).dot(dx);
+  const double tol = 0.5 * h * (0.5 * (w1[std::size_t(i)].norm() + w1[std::size_t(j)].norm()) + 1e-3 * w_median);
+  return std::abs(d1) < std::max(tol, floor1) && std::abs(d2) < std::max(tol, floor2);
+}
+
 Unwrapped unwrap_theta1(const CutInput& in, const Graph& adj, const Levels& lv, const Pieces& pc) {
   const LevelForm& form = in.form;
   const std::size_t n = in.cloud.size();
@@ -28,28 +61,11 @@ Unwrapped unwrap_theta1(const CutInput& in, const Graph& adj, const Levels& lv, 
   const std::vector<int>& label = pc.label;
   const std::vector<char>& near_zero = pc.near_zero;
   auto jumps = [&](int i, int j) { return cut_jumps(in.cuts, i, j); };
-  Eigen::VectorXd P1(nc), C2(nc);
-  for (int c = 0; c < nc; ++c) P1[c] = form.p1[std::size_t(c)], C2[c] = form.c2[std::size_t(c)];
+  const LabelCheck consistent(in);
+  const Eigen::VectorXd& P1 = consistent.P1;
   Unwrapped uw;
-  // A neighbour pair whose cut labels explain the difference of the global θ1 and θ2: the labels can be
-  // inconsistent in a few places (where a loop's band folds, e.g. where the loop was closed), and an edge
-  // there would count a cut crossing that is not one. Those pairs are left out of the spanning trees and
-  // the cycle classes (the interval membership and the seams do not read labels).
-  {
-    std::vector<double> mag(n);
-    for (std::size_t i = 0; i < n; ++i) mag[i] = w1[i].norm();
-    std::nth_element(mag.begin(), mag.begin() + std::ptrdiff_t(n / 2), mag.end());
-    uw.w_median = mag[n / 2];
-  }
+  uw.w_median = consistent.w_median;
   const double w_median = uw.w_median;
-  auto consistent = [&](int i, int j) {
-    const Eigen::VectorXd J = jumps(i, j).cast<double>();
-    const Vec3 dx = x[std::size_t(j)] - x[std::size_t(i)];
-    const double d1 = form.T1[j] - form.T1[i] - J.dot(P1) - 0.5 * (w1[std::size_t(i)] + w1[std::size_t(j)]).dot(dx);
-    const double d2 = form.F[j] - form.F[i] - J.dot(C2) - 0.5 * (form.w2[std::size_t(i)] + form.w2[std::size_t(j)]).dot(dx);
-    const double tol = 0.5 * h * (0.5 * (w1[std::size_t(i)].norm() + w1[std::size_t(j)].norm()) + 1e-3 * w_median);
-    return std::abs(d1) < tol && std::abs(d2) < tol;
-  };
   std::vector<Eigen::VectorXi>& N = uw.N;
   std::vector<double>& T = uw.T;
   N.assign(n, Eigen::VectorXi());
