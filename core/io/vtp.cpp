@@ -140,10 +140,16 @@ PointData read_vtp(const std::string& path) {
     vtkDataArray* arr = pd->GetArray(a);
     if (!arr || !arr->GetName()) continue;
     int c = arr->GetNumberOfComponents();
+    // A damaged file may declare arrays shorter than the points, or normals that are not vectors.
+    require(arr->GetNumberOfTuples() >= n, path + ": cannot be read (point array '" + std::string(arr->GetName()) +
+                                               "' has " + std::to_string(arr->GetNumberOfTuples()) + " values for " +
+                                               std::to_string(n) + " points)");
+    const bool normal = arr == pd->GetNormals() || std::string(arr->GetName()) == "Normals";
+    require(!normal || c == 3, path + ": cannot be read (normals with " + std::to_string(c) + " components)");
     std::vector<double> v(std::size_t(n) * std::size_t(c));
     for (vtkIdType i = 0; i < n; ++i)
       for (int k = 0; k < c; ++k) v[std::size_t(i) * std::size_t(c) + std::size_t(k)] = arr->GetComponent(i, k);
-    if (arr == pd->GetNormals() || std::string(arr->GetName()) == "Normals") {
+    if (normal) {
       d.normals.resize(std::size_t(n));
       for (vtkIdType i = 0; i < n; ++i) d.normals[std::size_t(i)] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
     } else {
@@ -161,6 +167,9 @@ PointData read_vtp(const std::string& path) {
       vtkIdList* ids = it->GetCurrentCell();
       Polyline l;
       for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+        require(ids->GetId(k) >= 0 && ids->GetId(k) < poly->GetNumberOfPoints(),
+                path + ": cannot be read (a polyline names point " + std::to_string(ids->GetId(k)) + " of " +
+                    std::to_string(poly->GetNumberOfPoints()) + ")");
         Vec3 p;
         poly->GetPoint(ids->GetId(k), p.data());
         l.points.push_back(p);
