@@ -149,9 +149,11 @@ int l_shell(lua_State* L) {
     o.material.density = opt.number("density", o.material.density);
     o.discretization.target_nodes = int(opt.integer("nodes", o.discretization.target_nodes));
     o.discretization.spacing = opt.number("spacing", o.discretization.spacing);
-    o.discretization.basis = shell::parse_basis(opt.choice("basis", "quadratic", {"linear", "quadratic", "cubic"}));
+    o.discretization.basis = shell::parse_basis(
+        opt.choice("basis", shell::to_string(o.discretization.basis), {"linear", "quadratic", "cubic"}));
     o.discretization.eta = opt.number("eta", o.discretization.eta);
-    o.discretization.quadrature_order = int(opt.integer("quadrature", o.discretization.quadrature_order));
+    o.discretization.quadrature_order =
+        int(opt.integer("quadrature", shell::default_quadrature(o.discretization.basis)));
     o.nonlinear = opt.boolean("nonlinear", o.nonlinear);
     o.constraints = shell::parse_constraint_method(opt.choice("constraints", "lagrange", {"lagrange", "penalty"}));
     o.penalty = opt.number("penalty", o.penalty);

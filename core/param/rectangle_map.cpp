@@ -12,54 +12,75 @@
 
 namespace ps::param {
 
+namespace {
+// Turning angle of the loop at position a between the chords to the points `step` behind and ahead, in
+// the tangent plane of the point (0 on a straight run, π/2 at a rectangle's corner).
+double turning(const pointcloud::Cloud& cloud, const std::vector<int>& loop, int a, int step) {
+  const int m = int(loop.size());
+  const std::size_t i = std::size_t(loop[std::size_t(a)]);
+  const Vec3& p = cloud.position(i);
+  const Vec3 d0 = p - cloud.position(std::size_t(loop[std::size_t((a - step + m) % m)]));
+  const Vec3 d1 = cloud.position(std::size_t(loop[std::size_t((a + step) % m)])) - p;
+  const auto& f = cloud.frames()[i];
+  const Vec2 u(d0.dot(f.t1), d0.dot(f.t2)), v(d1.dot(f.t1), d1.dot(f.t2));
+  return std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
+}
+
+// The apex of the turn at a: the point within `step` of it farthest from the chord between the points
+// `step` behind and ahead (on two straight sides that is their meeting point; robust to jitter).
+int apex(const pointcloud::Cloud& cloud, const std::vector<int>& loop, int a, int step) {
+  const int m = int(loop.size());
+  const Vec3& p0 = cloud.position(std::size_t(loop[std::size_t((a - step + m) % m)]));
+  const Vec3& p1 = cloud.position(std::size_t(loop[std::size_t((a + step) % m)]));
+  const Vec3 chord = (p1 - p0).normalized();
+  int best = a;
+  double far = -1;
+  for (int d = -step + 1; d < step; ++d) {
+    const int b = (a + d + m) % m;
+    const Vec3 r = cloud.position(std::size_t(loop[std::size_t(b)])) - p0;
+    const double dist = (r - r.dot(chord) * chord).norm();
+    if (dist > far) far = dist, best = b;
+  }
+  return best;
+}
+}  // namespace
+
 std::vector<int> automatic_corners(const pointcloud::Cloud& cloud, const std::vector<int>& loop) {
   const int m = int(loop.size());
   require(m >= 8, "parameterization: the boundary loop has only " + std::to_string(m) +
                       " points; a rectangle map needs a longer boundary (more points)");
-  const int s = std::max(1, m / 64);  // look a few points ahead and behind: robust to jitter
-  const auto& frames = cloud.frames();
-  auto turning = [&](int a, int step) {
-    const std::size_t i = std::size_t(loop[std::size_t(a)]);
-    const Vec3& p = cloud.position(i);
-    const Vec3 d0 = p - cloud.position(std::size_t(loop[std::size_t((a - step + m) % m)]));
-    const Vec3 d1 = cloud.position(std::size_t(loop[std::size_t((a + step) % m)])) - p;
-    const auto& f = frames[i];
-    const Vec2 u(d0.dot(f.t1), d0.dot(f.t2)), v(d1.dot(f.t1), d1.dot(f.t2));
-    return std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
-  };
+  // Corners: turns at a short look-ahead (a 20:1 rectangle's short side holds m/42 loop points, and two
+  // corners are told apart while it is longer than two look-aheads), at least two look-aheads apart.
+  const int s = std::max(2, m / 160);
   std::vector<double> turn(std::size_t(m), 0);
-  for (int a = 0; a < m; ++a) turn[std::size_t(a)] = turning(a, s);
+  for (int a = 0; a < m; ++a) turn[std::size_t(a)] = turning(cloud, loop, a, s);
   std::vector<int> order(static_cast<std::size_t>(m));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return turn[std::size_t(a)] > turn[std::size_t(b)]; });
-  // The four sharpest turns at least m/8 apart along the loop.
   std::vector<int> picked;
   for (int a : order) {
     bool far = true;
     for (int b : picked) {
       const int d = std::abs(a - b);
-      if (std::min(d, m - d) < m / 8) far = false;
+      if (std::min(d, m - d) < 2 * s) far = false;
     }
     if (far) picked.push_back(a);
     if (picked.size() == 4) break;
   }
-  const double sharp = 30.0 * M_PI / 180;
-  const bool sharp_corners = picked.size() == 4 && turn[std::size_t(picked[3])] >= sharp;
+  // Clearly corners: each turns by more than 30° and together they make most of a rectangle's 2π (a
+  // smooth but noisy boundary has scattered small turns, not four that sum to one full turn).
+  double total = 0;
+  for (int a : picked) total += turn[std::size_t(a)];
+  const bool sharp_corners =
+      picked.size() == 4 && turn[std::size_t(picked[3])] >= 30.0 * M_PI / 180 && total >= 0.6 * 2 * M_PI;
   if (sharp_corners)
-    // Every point within s of a corner sees the whole turn at look-ahead s: the corner itself is where
-    // the turn between immediate neighbours is sharpest.
-    for (int& a : picked) {
-      int best = a;
-      for (int d = -s; d <= s; ++d) {
-        const int b = (a + d + m) % m;
-        if (turning(b, 1) > turning(best, 1)) best = b;
-      }
-      a = best;
-    }
+    for (int& a : picked) a = apex(cloud, loop, a, s);
   if (!sharp_corners) {
-    // A smooth boundary: four points at equal arc length from the sharpest point.
+    // A smooth boundary: four points at equal arc length from the sharpest turn at a look-ahead of m/64.
+    const int wide = std::max(1, m / 64);
+    for (int a = 0; a < m; ++a) turn[std::size_t(a)] = turning(cloud, loop, a, wide);
+    const int start = int(std::max_element(turn.begin(), turn.end()) - turn.begin());
     std::vector<double> arc(std::size_t(m) + 1, 0);
-    const int start = order[0];
     for (int a = 0; a < m; ++a) {
       const int i = loop[std::size_t((start + a) % m)], j = loop[std::size_t((start + a + 1) % m)];
       arc[std::size_t(a) + 1] = arc[std::size_t(a)] + (cloud.position(std::size_t(j)) - cloud.position(std::size_t(i))).norm();

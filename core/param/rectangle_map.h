@@ -22,8 +22,9 @@
 
 namespace ps::param {
 
-// Four corners on the boundary loop: the four sharpest turns if they are clearly corners (turning more
-// than 30°), otherwise four points at equal arc length starting from the sharpest one. In loop order.
+// Four corners on the boundary loop: the four sharpest turns if they are clearly corners (each turning more
+// than 30°, together most of a full turn), found at a look-ahead short enough for rectangles up to about
+// 30:1; otherwise four points at equal arc length starting from the sharpest one. In loop order.
 std::vector<int> automatic_corners(const pointcloud::Cloud& cloud, const std::vector<int>& loop);
 
 Chart disk_to_rectangle(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,

@@ -49,10 +49,12 @@ struct Refinement {
 struct DiscretizationOptions {
   int target_nodes = 500;        // Lua `nodes`
   double spacing = 0;            // Lua `spacing`: node spacing on the surface; > 0 overrides target_nodes
-  Basis basis = Basis::quadratic;
+  // Kirchhoff–Love bending needs accurate second derivatives: the cubic basis with 4×4 Gauss points is
+  // within 0.5 % on the reference problems at ~600 nodes, the quadratic one 3–16 % off (docs/shell.md "Defaults").
+  Basis basis = Basis::cubic;
   Weight weight = Weight::quartic_spline;
   double eta = 0;                // support side in cells; 0 = default_eta(basis)
-  int quadrature_order = 3;      // Gauss points per direction per leaf cell
+  int quadrature_order = 4;      // Gauss points per direction per leaf cell (Lua: default_quadrature(basis))
   int max_level = 12;
   double min_rcond = 1e-10;
   // Near a free (unglued) patch side, a point sees nodes on one side only: the supports of the nodes

@@ -32,6 +32,8 @@ double default_eta(Basis basis) {
   return 4.5;
 }
 
+int default_quadrature(Basis basis) { return basis == Basis::cubic ? 4 : 3; }
+
 Basis parse_basis(const std::string& name) {
   if (name == "linear") return Basis::linear;
   if (name == "quadratic") return Basis::quadratic;

@@ -29,6 +29,9 @@ int basis_order(Basis basis);              // 1, 2, 3
 // The support size η (in cells) measured to give every point enough well-spread nodes on a 2:1
 // balanced quadtree (docs/shell.md, tests/shell/test_mls_basis.cpp: covering).
 double default_eta(Basis basis);
+// Gauss points per cell side that integrate the stiffness of that basis to within its discretization
+// error (docs/shell.md "Defaults"): 3 (linear, quadratic), 4 (cubic).
+int default_quadrature(Basis basis);
 // "linear" | "quadratic" | "cubic"; ps::Error listing the choices otherwise.
 Basis parse_basis(const std::string& name);
 Weight parse_weight(const std::string& name);   // "quartic_spline" | "cubic_spline"

@@ -1,0 +1,264 @@
+// The reference problems at DEFAULT shell options on the parameterization core/param computes for clouds
+// that the product's blue-noise generators did not make (tests/shell/sampled_clouds.h: jittered grids,
+// i.i.d. uniform points, grids with 10 % Gaussian noise), and the automatic rectangle corners of strips of
+// any aspect. The analytic-parameterization tests (test_shell_plate, test_shell_roof, ...) stay as they are.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+#include "core/param/parameterize.h"
+#include "core/param/rectangle_map.h"
+#include "core/shell/shell.h"
+#include "tests/shell/sampled_clouds.h"
+
+using namespace ps;
+using namespace ps::shell;
+namespace sampled = ps::shell::testing;
+using sampled::Sampling;
+
+namespace {
+
+double cpu() { return double(std::clock()) / CLOCKS_PER_SEC; }
+double rel(double v, double ref) { return v / ref - 1; }
+
+struct Model {
+  sampled::SampledRectangle r;
+  param::Parameterization p;
+};
+
+// The unit square plate z = 0, (x, y) ∈ [−½, ½]².
+Model square_plate(Sampling kind, int points, unsigned seed) {
+  Model m{sampled::sample_rectangle(
+              kind, points, 1.0, seed, [](double u, double v) { return Vec3(u - 0.5, v - 0.5, 0); },
+              [](double, double) { return Vec3(0, 0, 1); }),
+          {}};
+  m.p = param::parameterize(m.r.cloud);
+  return m;
+}
+
+ShellOptions plate_options(int nodes) {
+  ShellOptions o;  // defaults except the material and the node count
+  o.material.E = 1e7;
+  o.material.nu = 0.3;
+  o.material.thickness = 0.01;
+  o.nonlinear = false;
+  o.discretization.target_nodes = nodes;
+  return o;
+}
+
+int nearest(const pointcloud::Cloud& c, const Vec3& x) { return int(c.nearest(x)); }
+
+// Centre deflection of the square plate under unit pressure, relative error against Timoshenko's series
+// (simply supported: 0.00406235 q a⁴/D; clamped: 0.00126532 q a⁴/D).
+double plate_error(const Model& m, bool clamped, int nodes, int* node_count = nullptr) {
+  Shell s(m.r.cloud, m.p, plate_options(nodes));
+  if (clamped)
+    s.clamp(m.r.edge);
+  else
+    s.fix(m.r.edge, "xyz");
+  s.surface_load(Vec3(0, 0, -1));
+  s.solve_static({});
+  const double D = s.options().material.bending_stiffness();
+  const double w = -s.displacement(nearest(m.r.cloud, Vec3::Zero())).z();
+  if (node_count) *node_count = s.info().nodes;
+  return rel(w, (clamped ? 0.00126532 : 0.00406235) / D);
+}
+
+// Scordelis–Lo roof (R = 25, L = 50, 80°, t = 0.25, E = 4.32e8, ν = 0, 90 per area down, diaphragm ends):
+// the free edge's midpoint deflection against 0.3006.
+double roof_error(Sampling kind, int points, int nodes, unsigned seed, int* node_count = nullptr) {
+  const double R = 25, L = 50, half = 40 * M_PI / 180;
+  Model m{sampled::sample_rectangle(
+              kind, points, 1.0, seed,
+              [&](double u, double v) {
+                const double phi = (2 * v - 1) * half;
+                return Vec3(L * (u - 0.5), R * std::sin(phi), R * std::cos(phi));
+              },
+              [&](double, double v) {
+                const double phi = (2 * v - 1) * half;
+                return Vec3(0, std::sin(phi), std::cos(phi));
+              }),
+          {}};
+  m.p = param::parameterize(m.r.cloud);
+  ShellOptions o;
+  o.material.E = 4.32e8;
+  o.material.nu = 0;
+  o.material.thickness = 0.25;
+  o.nonlinear = false;
+  o.discretization.target_nodes = nodes;
+  Shell s(m.r.cloud, m.p, o);
+  std::vector<int> ends = m.r.sides[0];
+  ends.insert(ends.end(), m.r.sides[1].begin(), m.r.sides[1].end());
+  s.fix(ends, "yz");
+  s.surface_load(Vec3(0, 0, -90));
+  s.solve_static({});
+  if (node_count) *node_count = s.info().nodes;
+  const int mid = nearest(m.r.cloud, Vec3(0, R * std::sin(half), R * std::cos(half)));
+  return rel(-s.displacement(mid).z(), 0.3006);
+}
+
+// Observed order in the node spacing h ∝ N^(−1/2) between two rungs.
+double order(double e0, int n0, double e1, int n1) { return std::log(std::abs(e0 / e1)) / (0.5 * std::log(double(n1) / n0)); }
+
+}  // namespace
+
+// A rectangle's corners are the four right-angle turns of its boundary at every aspect: the automatic choice
+// used to look for turns at least an eighth of the loop apart, which a rectangle longer than 3:1 does not
+// have (its short sides are shorter), and the map of a 12:1 strip then had λ from 1.5e-4 to 1.5e3.
+TEST(SampledParam, AutomaticCornersOfRectanglesOfAnyAspect) {
+  for (Sampling kind : {Sampling::jittered, Sampling::random})
+    for (double aspect : {1.0, 3.0, 6.0, 12.0, 20.0}) {
+      const sampled::SampledRectangle r = sampled::sample_rectangle(
+          kind, std::max(900, int(90 * aspect)), aspect, 5, [&](double u, double v) { return Vec3(aspect * u, v, 0); },
+          [](double, double) { return Vec3(0, 0, 1); });
+      const auto& loops = r.cloud.boundaries().loops;
+      ASSERT_EQ(loops.size(), 1u);
+      std::vector<int> corners = param::automatic_corners(r.cloud, loops[0]);
+      std::vector<int> expected;
+      for (const Vec3& x : {Vec3(0, 0, 0), Vec3(aspect, 0, 0), Vec3(0, 1, 0), Vec3(aspect, 1, 0)})
+        expected.push_back(nearest(r.cloud, x));
+      std::sort(corners.begin(), corners.end());
+      std::sort(expected.begin(), expected.end());
+      EXPECT_EQ(corners, expected) << to_string(kind) << " aspect " << aspect;
+      if (kind != Sampling::jittered) continue;
+      // The computed map of the jittered strip is the isometry up to scale: λ uniform, modulus = aspect.
+      const param::Parameterization p = param::parameterize(r.cloud);
+      const auto [lo, hi] = std::minmax_element(p.lambda.begin(), p.lambda.end());
+      const Vec2 extent = p.patches[0].domain.sizes();
+      const double modulus = extent.maxCoeff() / extent.minCoeff();
+      std::printf("%s %.0f:1: %zu points, λ %.4f..%.4f, modulus %.4f\n", to_string(kind).c_str(), aspect, r.cloud.size(),
+                  *lo, *hi, modulus);
+      EXPECT_LT(*hi / *lo, 1.01) << "aspect " << aspect;
+      EXPECT_NEAR(modulus, aspect, 1e-2 * aspect);
+    }
+}
+
+// Default options (cubic basis, 4×4 Gauss points, η = 5.5) at ~600 nodes: within 0.5 % of the plate series.
+TEST(SampledShell, PlateDeflectionAtDefaults) {
+  for (Sampling kind : {Sampling::jittered, Sampling::noisy}) {
+    const Model m = square_plate(kind, 3000, 11);
+    const double ss = plate_error(m, false, 600), cl = plate_error(m, true, 600);
+    std::printf("%s plate, 600 nodes: simply supported %+.3f %%, clamped %+.3f %%\n", to_string(kind).c_str(),
+                100 * ss, 100 * cl);
+    EXPECT_LT(std::abs(ss), 5e-3) << to_string(kind);
+    EXPECT_LT(std::abs(cl), 5e-3) << to_string(kind);
+  }
+}
+
+// Clamped square plate, frequency parameters ω a² √(ρh/D) of modes 1–4 (Leissa: 35.985, 73.394, 73.394,
+// 108.217), defaults, jittered cloud.
+TEST(SampledShell, ClampedPlateFrequenciesAtDefaults) {
+  const Model m = square_plate(Sampling::jittered, 3000, 11);
+  ShellOptions o = plate_options(600);
+  o.material.density = 1000;
+  Shell s(m.r.cloud, m.p, o);
+  s.clamp(m.r.edge);
+  const ModesResult modes = s.modes(4);
+  const Material& mat = s.options().material;
+  const double scale = std::sqrt(mat.density * mat.thickness / mat.bending_stiffness());
+  const double ref[4] = {35.985, 73.394, 73.394, 108.217};
+  ASSERT_EQ(modes.omega.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const double lam = modes.omega[std::size_t(k)] * scale;
+    std::printf("clamped plate mode %d: %.3f (reference %.3f) %+.3f %%\n", k + 1, lam, ref[k], 100 * rel(lam, ref[k]));
+    EXPECT_NEAR(lam, ref[k], 5e-3 * ref[k]);
+  }
+}
+
+TEST(SampledShell, ScordelisLoRoofAtDefaults) {
+  for (Sampling kind : {Sampling::jittered, Sampling::noisy}) {
+    int n = 0;
+    const double e = roof_error(kind, 4000, 600, 5, &n);
+    std::printf("%s roof, %d nodes: %+.3f %%\n", to_string(kind).c_str(), n, 100 * e);
+    EXPECT_LT(std::abs(e), 5e-3) << to_string(kind);
+  }
+}
+
+// Pinched hemisphere (R = 10, 18° hole, t = 0.04, E = 6.825e7, ν = 0.3): quarter model with two symmetry
+// planes, unit radial loads at (R, 0, 0) outward and (0, R, 0) inward; the radial displacement under the
+// load against the Kirchhoff–Love value 0.0924. The cloud is a jittered grid in (longitude, polar angle),
+// so it is graded (3× denser in longitude at the hole than at the equator).
+TEST(SampledShell, PinchedHemisphereAtDefaults) {
+  const double R = 10, psi0 = 18 * M_PI / 180;
+  auto at = [&](double u, double v) {
+    const double phi = u * M_PI / 2, psi = psi0 + v * (M_PI / 2 - psi0);
+    return Vec3(std::sin(psi) * std::cos(phi), std::sin(psi) * std::sin(phi), std::cos(psi));
+  };
+  Model m{sampled::sample_rectangle(Sampling::jittered, 5000, 1.0, 5, [&](double u, double v) -> Vec3 { return R * at(u, v); }, at),
+          {}};
+  m.p = param::parameterize(m.r.cloud);
+  ShellOptions o;
+  o.material.E = 6.825e7;
+  o.material.nu = 0.3;
+  o.material.thickness = 0.04;
+  o.nonlinear = false;
+  o.discretization.target_nodes = 600;
+  Shell s(m.r.cloud, m.p, o);
+  s.symmetry(m.r.sides[0], Vec3(0, 1, 0));  // longitude 0: the plane y = 0
+  s.symmetry(m.r.sides[1], Vec3(1, 0, 0));  // longitude 90°: the plane x = 0
+  const int a = nearest(m.r.cloud, Vec3(R, 0, 0)), b = nearest(m.r.cloud, Vec3(0, R, 0));
+  s.fix({a}, "z");
+  s.force({a}, Vec3(1, 0, 0));
+  s.force({b}, Vec3(0, -1, 0));
+  s.solve_static({});
+  const double ua = s.displacement(a).x(), ub = -s.displacement(b).y();
+  std::printf("pinched hemisphere, %d nodes: %.5f / %.5f (reference 0.0924) %+.3f %%\n", s.info().nodes, ua, ub,
+              100 * rel(ua, 0.0924));
+  EXPECT_NEAR(ua, 0.0924, 1e-2 * 0.0924);
+  EXPECT_NEAR(ub, 0.0924, 1e-2 * 0.0924);
+}
+
+// Convergence of the deflection with the (default) cubic basis on computed parameterizations: the observed
+// order in h between 150 and 600 nodes (step-7-style tables: scripts/901_shell_convergence.lua).
+TEST(SampledShell, ObservedOrdersOfTheCubicBasis) {
+  const Model m = square_plate(Sampling::jittered, 3000, 11);
+  int m0 = 0, m1 = 0, n0 = 0, n1 = 0;
+  const double t0 = cpu();
+  const double p0 = plate_error(m, true, 150, &m0), p1 = plate_error(m, true, 600, &m1);
+  const double r0 = roof_error(Sampling::jittered, 4000, 150, 5, &n0), r1 = roof_error(Sampling::jittered, 4000, 600, 5, &n1);
+  const double op = order(p0, m0, p1, m1), orf = order(r0, n0, r1, n1);
+  std::printf("clamped plate: %d nodes %+.3f %% -> %d nodes %+.3f %% (order %.2f); roof: %d nodes %+.3f %% -> %d nodes "
+              "%+.3f %% (order %.2f); %.1f s CPU\n", m0, 100 * p0, m1, 100 * p1, op, n0, 100 * r0, n1, 100 * r1, orf,
+              cpu() - t0);
+  EXPECT_GT(op, 2.0);
+  EXPECT_GT(orf, 2.0);
+}
+
+// A jittered cantilever strip of aspect 12 (L = 12, b = 1, EI = 100) at default options: the shell builds
+// (it used to stop with "node N influences no cloud point" on the wrong automatic corners), and the end
+// moment M_max = 2π EI/L rolls it into a closed circle: the tip returns to the root, within 0.5 % of L.
+// 20 load steps; where Newton stalls near the closed circle the solver halves the increment.
+TEST(SampledShell, JitteredStripRollsIntoACircle) {
+  const double L = 12, EI = 100, Mmax = 2 * M_PI * EI / L;
+  auto strip = [&](int points) {
+    Model m{sampled::sample_rectangle(
+                Sampling::jittered, points, L, 3, [&](double u, double v) { return Vec3(L * u, v - 0.5, 0); },
+                [](double, double) { return Vec3(0, 0, 1); }),
+            {}};
+    m.p = param::parameterize(m.r.cloud);
+    return m;
+  };
+  ShellOptions o;
+  o.material.E = 1.2e6;
+  o.material.nu = 0;
+  o.material.thickness = 0.1;
+  {
+    const Model m = strip(3000);
+    const Shell s(m.r.cloud, m.p, o);  // 500 nodes
+    EXPECT_GT(s.info().nodes, 400);
+  }
+  const Model m = strip(1500);
+  o.discretization.target_nodes = 160;
+  Shell s(m.r.cloud, m.p, o);
+  s.clamp(m.r.sides[0]);
+  s.moment(m.r.sides[1], Vec3(0, -Mmax, 0));
+  const double t0 = cpu();
+  const StaticResult r = s.solve_static({20, 1e-8, 30, true});
+  const Vec3 d = s.displacement(nearest(m.r.cloud, Vec3(L, 0, 0)));
+  std::printf("roll-up into a circle: %d nodes, tip (%.4f, %.4f) (reference (−12, 0)), %d Newton iterations, "
+              "%.1f s CPU\n", s.info().nodes, d.x(), d.z(), r.iterations, cpu() - t0);
+  EXPECT_LT(Vec2(d.x() + L, d.z()).norm(), 5e-3 * L);
+}
