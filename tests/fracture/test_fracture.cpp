@@ -259,6 +259,7 @@ TEST(Fracture, VisibilityAcrossTheSeamOfACylinder) {
   ASSERT_EQ(cracks[0].pieces.size(), 2u);
   shell::DiscretizationOptions o;
   o.target_nodes = 400;
+  o.basis = shell::Basis::quadratic;  // beside the crack a cubic basis needs more nodes than one side holds here
   TransparencyOptions to;
   to.basis_order = 2;
   o.visibility = std::make_shared<CrackVisibility>(cracks, dom, to, 2.0);

@@ -35,7 +35,8 @@ TEST(ReferenceSurface, PlaneIsExact) {
   }
   // Counts and bookkeeping.
   EXPECT_NEAR(d.node_count(), 200, 20);
-  EXPECT_EQ(d.quadrature.size(), std::size_t(d.tree.leaf_count() * 9));
+  const int g = d.options.quadrature_order;  // Gauss points per cell side
+  EXPECT_EQ(d.quadrature.size(), std::size_t(d.tree.leaf_count() * g * g));
   EXPECT_EQ(d.cloud_points.size(), s.cloud->size());
   EXPECT_DOUBLE_EQ(d.eta, default_eta(Basis::quadratic));
   double area = 0;

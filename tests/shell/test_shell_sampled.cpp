@@ -13,6 +13,7 @@
 #include "core/param/rectangle_map.h"
 #include "core/shell/shell.h"
 #include "tests/shell/sampled_clouds.h"
+#include "tests/shell/shell_options.h"
 
 using namespace ps;
 using namespace ps::shell;
@@ -39,15 +40,7 @@ Model square_plate(Sampling kind, int points, unsigned seed) {
   return m;
 }
 
-ShellOptions plate_options(int nodes) {
-  ShellOptions o;  // defaults except the material and the node count
-  o.material.E = 1e7;
-  o.material.nu = 0.3;
-  o.material.thickness = 0.01;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
-  return o;
-}
+ShellOptions plate_options(int nodes) { return ps::shell::testing::kl_options(1e7, 0.3, 0.01, nodes); }
 
 int nearest(const pointcloud::Cloud& c, const Vec3& x) { return int(c.nearest(x)); }
 
@@ -83,13 +76,7 @@ double roof_error(Sampling kind, int points, int nodes, unsigned seed, int* node
               }),
           {}};
   m.p = param::parameterize(m.r.cloud);
-  ShellOptions o;
-  o.material.E = 4.32e8;
-  o.material.nu = 0;
-  o.material.thickness = 0.25;
-  o.nonlinear = false;
-  o.discretization.target_nodes = nodes;
-  Shell s(m.r.cloud, m.p, o);
+  Shell s(m.r.cloud, m.p, ps::shell::testing::kl_options(4.32e8, 0, 0.25, nodes));
   std::vector<int> ends = m.r.sides[0];
   ends.insert(ends.end(), m.r.sides[1].begin(), m.r.sides[1].end());
   s.fix(ends, "yz");
@@ -105,9 +92,8 @@ double order(double e0, int n0, double e1, int n1) { return std::log(std::abs(e0
 
 }  // namespace
 
-// A rectangle's corners are the four right-angle turns of its boundary at every aspect: the automatic choice
-// used to look for turns at least an eighth of the loop apart, which a rectangle longer than 3:1 does not
-// have (its short sides are shorter), and the map of a 12:1 strip then had λ from 1.5e-4 to 1.5e3.
+// A rectangle's corners are the four right-angle turns of its boundary at every aspect, also where its short
+// sides hold fewer than an eighth of the loop's points (longer than 3:1).
 TEST(SampledParam, AutomaticCornersOfRectanglesOfAnyAspect) {
   for (Sampling kind : {Sampling::jittered, Sampling::random})
     for (double aspect : {1.0, 3.0, 6.0, 12.0, 20.0}) {
@@ -190,13 +176,7 @@ TEST(SampledShell, PinchedHemisphereAtDefaults) {
   Model m{sampled::sample_rectangle(Sampling::jittered, 5000, 1.0, 5, [&](double u, double v) -> Vec3 { return R * at(u, v); }, at),
           {}};
   m.p = param::parameterize(m.r.cloud);
-  ShellOptions o;
-  o.material.E = 6.825e7;
-  o.material.nu = 0.3;
-  o.material.thickness = 0.04;
-  o.nonlinear = false;
-  o.discretization.target_nodes = 600;
-  Shell s(m.r.cloud, m.p, o);
+  Shell s(m.r.cloud, m.p, ps::shell::testing::kl_options(6.825e7, 0.3, 0.04, 600));
   s.symmetry(m.r.sides[0], Vec3(0, 1, 0));  // longitude 0: the plane y = 0
   s.symmetry(m.r.sides[1], Vec3(1, 0, 0));  // longitude 90°: the plane x = 0
   const int a = nearest(m.r.cloud, Vec3(R, 0, 0)), b = nearest(m.r.cloud, Vec3(0, R, 0));
@@ -228,7 +208,7 @@ TEST(SampledShell, ObservedOrdersOfTheCubicBasis) {
 }
 
 // A jittered cantilever strip of aspect 12 (L = 12, b = 1, EI = 100) at default options: the shell builds
-// (it used to stop with "node N influences no cloud point" on the wrong automatic corners), and the end
+// (with wrong automatic corners its λ spans 1e-4..1e3 and a node influences no cloud point), and the end
 // moment M_max = 2π EI/L rolls it into a closed circle: the tip returns to the root, within 0.5 % of L.
 // 20 load steps; where Newton stalls near the closed circle the solver halves the increment.
 TEST(SampledShell, JitteredStripRollsIntoACircle) {
@@ -261,4 +241,24 @@ TEST(SampledShell, JitteredStripRollsIntoACircle) {
   std::printf("roll-up into a circle: %d nodes, tip (%.4f, %.4f) (reference (−12, 0)), %d Newton iterations, "
               "%.1f s CPU\n", s.info().nodes, d.x(), d.z(), r.iterations, cpu() - t0);
   EXPECT_LT(Vec2(d.x() + L, d.z()).norm(), 5e-3 * L);
+}
+
+// Thin plates: at fixed nodes the Kirchhoff–Love deflection w·D/q does not depend on h, and the discrete one
+// must not either (no locking: rotations are derivatives of the displacement, there is no shear to lock).
+// h/L = 1e-2, 1e-3, 1e-4 at defaults: within 0.5 % each, the residual at roundoff.
+TEST(SampledShell, ThinPlatesDoNotLock) {
+  const Model m = square_plate(Sampling::jittered, 3000, 11);
+  for (double h : {1e-2, 1e-3, 1e-4}) {
+    ShellOptions o = plate_options(600);
+    o.material.thickness = h;
+    Shell s(m.r.cloud, m.p, o);
+    s.clamp(m.r.edge);
+    s.surface_load(Vec3(0, 0, -1));
+    const StaticResult r = s.solve_static({});
+    const double w = -s.displacement(nearest(m.r.cloud, Vec3::Zero())).z();
+    const double e = rel(w, 0.00126532 / s.options().material.bending_stiffness());
+    std::printf("clamped plate h/L %.0e: %+.3f %%, residual %.2g\n", h, 100 * e, r.residual);
+    EXPECT_LT(std::abs(e), 5e-3);
+    EXPECT_LT(r.residual, 1e-8);
+  }
 }
