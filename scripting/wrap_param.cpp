@@ -47,7 +47,7 @@ int l_parameterize(lua_State* L) {
   return guarded(L, "ps.parameterize", [&] {
     check_max_args(L, 2);
     auto cloud = check_shared<Cloud>(L, 1, kCloud, "c");
-    Options o(L, 2, {"laplacian", "k", "corners", "combine", "gradient_k", "integration", "solver", "genus"});
+    Options o(L, 2, {"laplacian", "k", "corners", "combine", "gradient_k", "integration", "solver", "genus", "topology", "denoise"});
     param::ParamOptions po;
     po.laplacian = o.choice("laplacian", po.laplacian, {"robust", "umbrella"});
     po.k = int(o.integer("k", po.k));
@@ -55,6 +55,8 @@ int l_parameterize(lua_State* L) {
     po.integration = o.choice("integration", po.integration, {"least_squares", "tree"});
     po.solver.solver = o.choice("solver", po.solver.solver, {"cholmod", "bicgstab"});
     po.genus = int(o.integer("genus", po.genus));
+    po.topology = o.choice("topology", po.topology, {"landmarks", "morse"});
+    po.denoise = o.choice("denoise", po.denoise, {"auto", "mls", "none"});
     if (o.push("corners") != LUA_TNIL) po.corners = check_index_list(L, -1, cloud->size(), "corners");
     lua_pop(L, 1);
     if (o.push("combine") != LUA_TNIL) po.combine = number_list(L, -1, "combine");

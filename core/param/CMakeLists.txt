@@ -17,6 +17,8 @@ add_library(ps_param STATIC
   morse.cpp
   critical_points.cpp
   homology.cpp
+  landmarks.cpp
+  denoise.cpp
   trace.cpp
   periods.cpp
   zeros.cpp

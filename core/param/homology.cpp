@@ -1,6 +1,7 @@
 #include "core/param/homology.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cmath>
 #include <queue>
@@ -24,17 +25,6 @@ std::string where(const Vec3& x) {
   s.precision(4);
   s << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
   return s.str();
-}
-
-// Cloud points along a polyline, consecutive duplicates removed, treated as closed.
-std::vector<int> nearest_sequence(const pointcloud::Cloud& cloud, const Points& pts) {
-  std::vector<int> seq;
-  for (const Vec3& p : pts) {
-    int q = cloud.nearest(p);
-    if (seq.empty() || seq.back() != q) seq.push_back(q);
-  }
-  while (seq.size() > 1 && seq.front() == seq.back()) seq.pop_back();
-  return seq;
 }
 
 // The start points of the descending separatrices of a saddle: in each sector of the ring where
@@ -72,7 +62,9 @@ std::vector<int> descending_starts(const pointcloud::Cloud& cloud, const std::ve
   const double fc = f[std::size_t(s.point)];
   std::vector<int> sign(ring.size());
   for (std::size_t j = 0; j < ring.size(); ++j) sign[j] = f[std::size_t(ring[j].second)] < fc ? -1 : 1;
-  // Runs (cyclic), then absorb runs shorter than 2 into their neighbours until stable.
+  // Runs (cyclic), then absorb short runs into their neighbours until stable: shorter than 2 ring points or a
+  // twelfth of the ring (a simple saddle's four sectors each hold about a quarter of it; on i.i.d. random and
+  // noisy samplings f wobbles across its level in runs of a few ring points, measured up to 8 sectors).
   auto runs = [&] {
     std::vector<std::pair<std::size_t, std::size_t>> r;  // [start, length)
     const std::size_t m = sign.size();
@@ -87,15 +79,15 @@ std::vector<int> descending_starts(const pointcloud::Cloud& cloud, const std::ve
     }
     return r;
   };
-  for (int pass = 0; pass < 4; ++pass) {
-    auto r = runs();
-    bool changed = false;
-    for (auto [a, len] : r)
-      if (len < 2 && r.size() > 2) {
-        for (std::size_t j = 0; j < len; ++j) sign[(a + j) % sign.size()] *= -1;
-        changed = true;
-      }
-    if (!changed) break;
+  // The shortest run first (it merges with its two neighbours), so that alternating short runs do not all
+  // flip at once.
+  const std::size_t shortest_kept = std::max<std::size_t>(2, sign.size() / 12);
+  for (std::size_t it = 0; it < sign.size(); ++it) {
+    const auto r = runs();
+    if (r.size() <= 2) break;
+    const auto run = *std::min_element(r.begin(), r.end(), [](auto& x, auto& y) { return x.second < y.second; });
+    if (run.second >= shortest_kept) break;
+    for (std::size_t j = 0; j < run.second; ++j) sign[(run.first + j) % sign.size()] *= -1;
   }
   std::vector<int> starts;
   for (auto [a, len] : runs()) {
@@ -138,6 +130,16 @@ void bridge(const pointcloud::Cloud& cloud, const pointcloud::MlsProjector& mls,
 }
 
 }  // namespace
+
+std::vector<int> nearest_sequence(const pointcloud::Cloud& cloud, const Points& pts) {
+  std::vector<int> seq;
+  for (const Vec3& p : pts) {
+    int q = cloud.nearest(p);
+    if (seq.empty() || seq.back() != q) seq.push_back(q);
+  }
+  while (seq.size() > 1 && seq.front() == seq.back()) seq.pop_back();
+  return seq;
+}
 
 double cut_band(const pointcloud::Cloud& cloud, int k) {
   require(k >= 1 && std::size_t(k) < cloud.size(), "cut band: k out of range");
@@ -337,6 +339,15 @@ std::vector<Points> holomorphic_basis(const HomologyBasis& hb) {
 HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& laplacian,
                              const GradientOperator& gradient, const HomologyOptions& options) {
   log::ScopedTimer timer("homology basis");
+  HomologyBasis hb = homology_loops(cloud, options, &laplacian.L);
+  if (hb.genus > 0) homology_forms(cloud, laplacian, gradient, options, hb);
+  timer.set_extra("genus " + std::to_string(hb.genus) + ", " + std::to_string(hb.loops.size()) + " loops");
+  return hb;
+}
+
+HomologyBasis homology_loops(const pointcloud::Cloud& cloud, const HomologyOptions& options,
+                             const Eigen::SparseMatrix<double>* pattern) {
+  log::ScopedTimer timer("homology loops");
   HomologyBasis hb;
   hb.morse = fair_morse_function(cloud, options.morse);
   hb.genus = hb.morse.genus;
@@ -444,7 +455,7 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     int conflicts = 0;
     for (const auto& s : m.saddles) {
       loops.push_back(make_loop(s, dir));
-      cuts.push_back(cut_along(cloud, loops.back(), band, options.operator_k, &laplacian.L));
+      cuts.push_back(cut_along(cloud, loops.back(), band, options.operator_k, pattern));
       conflicts += label_conflicts(cloud, loops.back(), cuts.back(), options.morse.k);
     }
     return conflicts;
@@ -463,6 +474,16 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
     }
   }
 
+  timer.set_extra(std::to_string(hb.loops.size()) + " loops, band " + std::to_string(band));
+  return hb;
+}
+
+void homology_forms(const pointcloud::Cloud& cloud, const Laplacian& laplacian, const GradientOperator& gradient,
+                    const HomologyOptions& options, HomologyBasis& hb) {
+  log::ScopedTimer timer("homology forms");
+  const int b = hb.boundaries;
+  require(hb.cuts.size() == hb.loops.size(), "homology: one cut per loop");
+  const double band = hb.cuts.empty() ? 0.0 : hb.cuts.front().band;
   // === Cuts and checks.
   const int g2 = int(hb.loops.size());
   for (int i = 0; i < g2; ++i) {
@@ -514,9 +535,9 @@ HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& la
                 "]; try more neighbours or resample");
   }
   hb.symplectic = symplectic_basis(hb.intersection, b > 0 ? b - 1 : 0);
-  timer.set_extra("genus " + std::to_string(hb.genus) + ", " + std::to_string(g2) + " loops, band " +
-                  std::to_string(band));
-  return hb;
+  char extra[96];
+  std::snprintf(extra, sizeof extra, "worst period off an integer %.3g", worst);
+  timer.set_extra(extra);
 }
 
 }  // namespace ps::param

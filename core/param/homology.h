@@ -91,12 +91,28 @@ std::vector<Points> holomorphic_basis(const HomologyBasis& basis);
 HomologyBasis homology_basis(const pointcloud::Cloud& cloud, const Laplacian& laplacian,
                              const GradientOperator& gradient, const HomologyOptions& options = {});
 
+// The first half of homology_basis(): the Morse function, its saddles, the separatrix loops and their cuts
+// on `cloud` (edge crossings over `pattern`'s pairs too, when given); no forms, no period checks. The
+// landmark route (landmarks.h) runs this on a subsample and carries the loops over.
+HomologyBasis homology_loops(const pointcloud::Cloud& cloud, const HomologyOptions& options,
+                             const Eigen::SparseMatrix<double>* pattern);
+
+// The second half: for hb.loops and hb.cuts on `cloud`, checks that each cut is non-separating (or
+// separates boundaries), solves the periodic harmonic forms and the boundary forms, reads their periods
+// along the loops, and checks that they are the integer, antisymmetric, unimodular intersection numbers
+// (ps::Error otherwise); fills forms, functions, loop_periods, intersection and symplectic.
+void homology_forms(const pointcloud::Cloud& cloud, const Laplacian& laplacian, const GradientOperator& gradient,
+                    const HomologyOptions& options, HomologyBasis& hb);
+
 // The cut along a closed loop: points within `band` of the polyline get the side of the loop they lie on
 // (+1 to the left of the direction of travel seen from the outward normal, -1 to the right). With k > 0
 // the jumps are the pairs' edge crossings (cut.h mark_crossings over the k nearest neighbours and the
 // operator's `pattern`), which stay right where strands of the loop come closer than two bands.
 Cut cut_along(const pointcloud::Cloud& cloud, const Loop& loop, double band, int k = 0,
               const Eigen::SparseMatrix<double>* pattern = nullptr);
+
+// The cloud points nearest to a closed polyline's points, consecutive duplicates removed (Loop::nearest).
+std::vector<int> nearest_sequence(const pointcloud::Cloud& cloud, const Points& polyline);
 
 // The band half-width that covers every stencil of an operator using k nearest neighbours.
 double cut_band(const pointcloud::Cloud& cloud, int k);

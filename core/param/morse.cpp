@@ -169,8 +169,9 @@ MorseFunction morse_with(const pointcloud::Cloud& cloud, const MorseOptions& opt
   require(n > std::size_t(4 * std::max(options.k, options.gradient_k)),
           "Morse function: the cloud has only " + std::to_string(n) + " points for k = " +
               std::to_string(options.k));
-  const auto& loops = cloud.boundaries().loops;
-  const auto& is_boundary = cloud.boundaries().is_boundary;
+  const pointcloud::BoundaryLoops& rims = options.boundaries ? *options.boundaries : cloud.boundaries();
+  const auto& loops = rims.loops;
+  const auto& is_boundary = rims.is_boundary;
   MorseFunction m;
   m.boundaries = int(loops.size());
 

@@ -20,6 +20,7 @@
 
 namespace ps::pointcloud {
 class Cloud;
+struct BoundaryLoops;
 }
 
 namespace ps::param {
@@ -39,6 +40,9 @@ struct MorseOptions {
   // tip_retry: fair_morse_function tries that after the plain function failed (the genus only: homology.h).
   bool tips = false;
   bool tip_retry = true;
+  // The boundary loops to use instead of the cloud's own detection (the landmarks carry the full cloud's
+  // loops: landmarks.h); nullptr: cloud.boundaries().
+  const pointcloud::BoundaryLoops* boundaries = nullptr;
 };
 
 struct MorseFunction {

@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <string>
+#include <utility>
 
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/param/boundary_forms.h"
 #include "core/param/chart.h"
+#include "core/param/denoise.h"
 #include "core/param/laplacian.h"
 #include "core/param/homology.h"
+#include "core/param/landmarks.h"
 #include "core/param/morse.h"
 #include "core/param/operators.h"
 #include "core/param/patches.h"
@@ -20,6 +24,20 @@
 namespace ps::param {
 
 namespace {
+// Resident and peak resident memory of the process in MiB (Linux /proc; 0 elsewhere), for the stage log.
+std::pair<double, double> resident_mib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return {0, 0};
+  char line[256];
+  double rss = 0, peak = 0;
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::sscanf(line, "VmRSS: %lf", &rss) == 1) continue;
+    std::sscanf(line, "VmHWM: %lf", &peak);
+  }
+  std::fclose(f);
+  return {rss / 1024, peak / 1024};
+}
+
 struct Stages {
   Parameterization& p;
   double start = log::now(), last = log::now();
@@ -27,11 +45,65 @@ struct Stages {
     const double t = log::now();
     p.stage_seconds.emplace_back(name, t - last);
     last = t;
+    if (log::level() >= log::Level::verbose) {
+      const auto [rss, peak] = resident_mib();
+      char line[160];
+      std::snprintf(line, sizeof line, "parameterize: after %s: resident %.0f MiB, peak %.0f MiB", name.c_str(), rss, peak);
+      log::detail(line);
+    }
   }
 };
+// The default route: `first`, and when it throws `second` (a thin tube or small holes that the landmarks do
+// not resolve: knot1.off; protrusions where they do: the opened bunny); the error names both attempts.
+// With topology = "morse" only the Morse function on every point runs.
+template <class First, class Second>
+auto with_fallback(First first, Second second, const char* first_name, const char* second_name) {
+  try {
+    return first();
+  } catch (const Error& e1) {
+    log::detail(std::string("topology ") + first_name + " failed (" + e1.what() + "); " + second_name);
+    try {
+      return second();
+    } catch (const Error& e2) {
+      throw Error(std::string(e2.what()) + " [" + first_name + ": " + e1.what() + "]");
+    }
+  }
+}
+
+// The homology basis by the route ParamOptions::topology names.
+HomologyBasis find_homology(const pointcloud::Cloud& cloud, const Laplacian& lap, const GradientOperator& grad,
+                            const ParamOptions& o) {
+  HomologyOptions h;
+  h.operator_k = std::max(o.k, o.gradient_k);
+  if (o.topology == "morse") return homology_basis(cloud, lap, grad, h);
+  return with_fallback([&] { return landmark_homology(cloud, lap, grad, h); },
+                       [&] { return homology_basis(cloud, lap, grad, h); }, "on the landmarks", "on every point");
+}
+
+// Everything on the cloud's own points (parameterize() chooses them).
+Parameterization parameterize_points(const pointcloud::Cloud& cloud, const ParamOptions& o);
 }  // namespace
 
 Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions& o) {
+  require(o.denoise == "auto" || o.denoise == "mls" || o.denoise == "none",
+          "invalid denoise '" + o.denoise + "', expected one of: auto, mls, none");
+  bool denoise = o.denoise == "mls";
+  if (o.denoise == "auto" && cloud.size() >= std::size_t(10 * o.k)) {
+    const double noise = noise_level(cloud);
+    denoise = noise > kDenoiseAbove;
+    char line[128];
+    std::snprintf(line, sizeof line, "parameterize: noise %.3g of the spacing%s", noise,
+                  denoise ? ": on the points projected onto the MLS surface" : "");
+    log::detail(line);
+  }
+  if (!denoise) return parameterize_points(cloud, o);
+  Parameterization p = parameterize_points(mls_denoised(cloud, 2), o);
+  p.fingerprint = cloud.fingerprint();  // the arrays index the given points
+  return p;
+}
+
+namespace {
+Parameterization parameterize_points(const pointcloud::Cloud& cloud, const ParamOptions& o) {
   log::ScopedTimer timer("parameterize", log::Level::normal);
   Parameterization p;
   Stages stages{p};
@@ -40,6 +112,8 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
           "invalid laplacian '" + o.laplacian + "', expected one of: robust, umbrella");
   require(o.integration == "least_squares" || o.integration == "tree",
           "invalid integration '" + o.integration + "', expected one of: least_squares, tree");
+  require(o.topology == "landmarks" || o.topology == "morse",
+          "invalid topology '" + o.topology + "', expected one of: landmarks, morse");
   require(o.k >= 6 && o.k <= 100, "parameterize: k must be in [6, 100] (got " + std::to_string(o.k) + ")");
   require(n >= std::size_t(10 * o.k),
           "parameterize: the cloud has " + std::to_string(n) + " points, too sparse for k = " + std::to_string(o.k) +
@@ -73,10 +147,8 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
                                       std::to_string(n));
     p.genus = int(cuts.size() / 2);
   } else if (loops.empty()) {
-    // Closed surface: genus and homology loops from the fair Morse function.
-    HomologyOptions h;
-    h.operator_k = std::max(o.k, o.gradient_k);
-    hb = homology_basis(cloud, lap, grad, h);
+    // Closed surface: genus and homology loops from the fair Morse function (ParamOptions::topology).
+    hb = find_homology(cloud, lap, grad, o);
     p.genus = hb.genus;
     cuts = hb.cuts;
   } else if (o.genus == 0) {
@@ -86,7 +158,12 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
     require(o.genus < 0, "parameterize: genus = " + std::to_string(o.genus) +
                              " cannot be given for a cloud with boundaries (only 0, or leave it out to detect it)");
     try {
-      p.genus = fair_morse_function(cloud).genus;
+      // The Morse function on every point first here, the landmarks after it: on the opened bunny's mesh
+      // vertices the landmarks' function has 3 extra extrema and every point's is fair.
+      p.genus = o.topology == "morse" ? fair_morse_function(cloud).genus
+                                      : with_fallback([&] { return fair_morse_function(cloud).genus; },
+                                                      [&] { return landmark_morse(cloud).genus; }, "on every point",
+                                                      "on the landmarks");
     } catch (const Error& e) {
       throw Error(std::string(e.what()) + ". If the surface is known to be genus 0, pass genus = 0 to skip the detection");
     }
@@ -153,9 +230,7 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
             "parameterize: integration = \"" + o.integration + "\" does not apply to genus >= 1 with boundaries: "
             "the patch decomposition unwraps θ across the homology cuts, which only the least-squares integration "
             "jumps across; leave integration out");
-    HomologyOptions h;
-    h.operator_k = std::max(o.k, o.gradient_k);
-    hb = homology_basis(cloud, lap, grad, h);
+    hb = find_homology(cloud, lap, grad, o);
     require(hb.genus == p.genus && hb.boundaries == p.boundaries,
             "parameterize: the homology basis found genus " + std::to_string(hb.genus) + " with " +
                 std::to_string(hb.boundaries) + " boundaries, the Morse function genus " + std::to_string(p.genus) +
@@ -192,6 +267,10 @@ Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions
                   std::to_string(p.boundaries) + (p.boundaries == 1 ? " boundary" : " boundaries") + ", distortion mean " + std::to_string(p.distortion_mean));
   return p;
 }
+
+}  // namespace
+
+Parameterization parameterize(const pointcloud::Cloud& cloud) { return parameterize(cloud, ParamOptions{}); }
 
 std::array<double, 2> torus_modulus(const Parameterization& p) {
   require(p.genus == 1 && p.boundaries == 0 && p.periods.size() == 2, "torus_modulus: not a genus-1 parameterization");

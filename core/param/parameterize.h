@@ -35,11 +35,22 @@ struct ParamOptions {
   // The genus, when the user knows it and detection fails on a difficult scan (-1: find it, the default).
   // Only 0 can be given for a cloud with boundaries; a closed surface always goes through the homology basis.
   int genus = -1;
+  // Where the genus and the homology loops are found: "landmarks" (default: on a blue-noise subsample,
+  // carried over to every point; core/param/landmarks.h; when that fails, the Morse function on every point)
+  // | "morse" (the fair Morse function on every point only).
+  std::string topology = "landmarks";
+  // "auto" (default): a cloud whose points lie off their MLS surface by more than 2 % of the spacing
+  // (scanner noise) is parameterized on its points projected onto that surface, twice (core/param/denoise.h);
+  // "mls": always; "none": never.
+  std::string denoise = "auto";
 };
 
 // Throws ps::Error (never a silent wrong map) for: too few points for k, a cloud that falls apart into
 // pieces, a topology not supported, a singular system (non-manifold sampling), bad corners/combine.
-Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions& options = {});
+Parameterization parameterize(const pointcloud::Cloud& cloud, const ParamOptions& options);
+// With the default options (an overload, not a default argument: the options' temporary at every call site
+// tripped GCC 12's -Wmaybe-uninitialized on its strings).
+Parameterization parameterize(const pointcloud::Cloud& cloud);
 
 // Modulus of a genus-1 parameterization from its periods: τ = (short period)/(long period), Im τ > 0.
 std::array<double, 2> torus_modulus(const Parameterization& p);

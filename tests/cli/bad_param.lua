@@ -1,5 +1,5 @@
--- Bad input to the parameterization: each case must stop the script with a
--- message saying what was found and what to try. Run as `pointshell bad_param.lua <case>`.
+-- Bad input to the parameterization: each case must stop the script with a message saying what was found and
+-- what to try (except `noisy`, which the denoising maps). Run as `pointshell bad_param.lua <case>`.
 local which = assert(arg[1], "usage: bad_param.lua <case>")
 local cases = {}
 
@@ -18,7 +18,14 @@ end
 
 function cases.too_sparse() ps.parameterize(ps.shapes.plate{n = 200}) end
 function cases.closed_sphere() ps.parameterize(ps.shapes.sphere{n = 2000}) end
-function cases.noisy() ps.parameterize(noisy_torus()) end
+-- That noise (σ ≈ 0.6 spacing) is projected away (denoise = "auto"): the map is made, its modulus within 2 % of
+-- r/√(R² − r²) = 1/√3.
+function cases.noisy()
+  local p = ps.parameterize(noisy_torus())
+  local t = p:info().modulus[2]
+  assert(math.abs(t * math.sqrt(3) - 1) < 0.02, "noisy torus: Im tau " .. t)
+  print(string.format("noisy torus: genus %d, Im tau %.4f", p:info().genus, t))
+end
 -- Two plates crossing along a line: no neighbourhood of the crossing is a disk.
 function cases.non_manifold()
   local pts = {}

@@ -2,7 +2,9 @@
 // genus, homology loops and cuts, the torus modulus through the periodic solver, zero points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <complex>
 #include <cstdio>
 #include <limits>
@@ -10,7 +12,9 @@
 
 #include "core/common/error.h"
 #include "core/io/read_points.h"
+#include "core/param/denoise.h"
 #include "core/param/homology.h"
+#include "core/param/landmarks.h"
 #include "core/param/laplacian.h"
 #include "core/param/morse.h"
 #include "core/param/operators.h"
@@ -499,4 +503,108 @@ TEST(Morse, ClosedBunnyIsGenusZeroWithTips) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("closed genus-0 surface (a sphere)"), std::string::npos) << e.what();
   }
+}
+
+// === Samplings and noise the generators do not make, through the default route (topology on blue-noise
+// landmarks, core/param/landmarks.h). The plain Morse function on every point fails on such clouds: an i.i.d.
+// sample's gaps and clumps give it extra extrema ("not fair"), and the noisy clouds' forms then miss the
+// integer periods.
+namespace {
+
+// n points drawn without replacement from a blue-noise sample 8 times denser (so nearly i.i.d. uniform by
+// area), each kept with probability density(x) ∈ (0, 1], then Gaussian noise of `noise` mean spacings added
+// to each coordinate. Positions only: the normals are estimated, as for a scan.
+pointcloud::Cloud scanned(const pointcloud::Cloud& dense, std::size_t n, double noise, std::uint64_t seed,
+                          const std::function<double(const Vec3&)>& density = {}) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<char> taken(dense.size(), 0);
+  Points p;
+  while (p.size() < n) {
+    const std::size_t i = rng() % dense.size();
+    if (taken[i] || (density && u(rng) > density(dense.position(i)))) continue;
+    taken[i] = 1;
+    p.push_back(dense.position(i));
+  }
+  const double h = pointcloud::Cloud(p).spacing();
+  std::normal_distribution<double> g(0, noise * h);
+  for (Vec3& x : p) x += Vec3(g(rng), g(rng), g(rng));
+  return pointcloud::Cloud(std::move(p));
+}
+
+// 4:1 density from x = -extent to x = +extent (linear in between).
+std::function<double(const Vec3&)> graded(double extent) {
+  return [extent](const Vec3& x) { return 0.25 + 0.75 * std::clamp((x.x() + extent) / (2 * extent), 0.0, 1.0); };
+}
+
+// Genus, forms and a map of bounded distortion for every seed, with the failures' messages.
+void expect_genus_and_map(const pointcloud::Cloud& dense, std::size_t n, double noise, int genus, double max_distortion,
+                          const std::function<double(const Vec3&)>& density = {}) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    pointcloud::Cloud c = scanned(dense, n, noise, seed, density);
+    try {
+      const param::Parameterization p = param::parameterize(c);
+      EXPECT_EQ(p.genus, genus) << "seed " << seed;
+      EXPECT_EQ(p.forms, 2 * genus) << "seed " << seed;
+      EXPECT_EQ(int(p.zeros.size()), 2 * genus - 2) << "seed " << seed;
+      EXPECT_LT(p.distortion_mean, max_distortion) << "seed " << seed;
+    } catch (const Error& e) {
+      ADD_FAILURE() << "seed " << seed << ", noise " << noise << ": " << e.what();
+    }
+  }
+}
+
+const pointcloud::Cloud& dense_torus() {
+  static const pointcloud::Cloud c = shapes::torus(2.0, 1.0, {32000, 7});
+  return c;
+}
+const pointcloud::Cloud& dense_double_torus() {
+  static const pointcloud::Cloud c = shapes::double_torus(1.0, 0.3, {48000, 7});
+  return c;
+}
+
+// The double torus's homology on the landmarks (genus 2, four loops with a unimodular intersection matrix
+// and integer periods on the whole cloud), denoised as parameterize does. Its patches are not asserted here:
+// the zeros and cylinders of the full i.i.d. cloud fail on some seeds (docs/param-topology.md "Landmarks").
+void expect_double_torus_homology(std::size_t n, double noise, const std::function<double(const Vec3&)>& density = {}) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    pointcloud::Cloud c = scanned(dense_double_torus(), n, noise, seed, density);
+    if (param::noise_level(c) > param::kDenoiseAbove) c = param::mls_denoised(c, 2);
+    try {
+      const auto lap = param::make_laplacian(c, "robust", 30);
+      const param::GradientOperator grad(c, 24);
+      const param::HomologyBasis hb = param::landmark_homology(c, lap, grad);
+      ASSERT_EQ(hb.genus, 2) << "seed " << seed;
+      ASSERT_EQ(hb.loops.size(), 4u);
+      EXPECT_EQ(std::abs(double(hb.intersection.cast<double>().determinant())), 1.0) << "seed " << seed;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) EXPECT_NEAR(hb.loop_periods(i, j), hb.intersection(i, j), 0.15) << "seed " << seed;
+    } catch (const Error& e) {
+      ADD_FAILURE() << "seed " << seed << ", noise " << noise << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Landmarks, DoubleTorusFromRandomSamples) { expect_double_torus_homology(6000, 0.0); }
+TEST(Landmarks, DoubleTorusWithNoiseOf10Percent) { expect_double_torus_homology(6000, 0.10); }
+TEST(Landmarks, DoubleTorusWithNoiseOf25Percent) { expect_double_torus_homology(6000, 0.25); }
+TEST(Landmarks, DoubleTorusWithNoiseOf50Percent) { expect_double_torus_homology(6000, 0.50); }
+TEST(Landmarks, DoubleTorusWithGradedDensity) { expect_double_torus_homology(6000, 0.0, graded(2.5)); }
+TEST(Landmarks, TorusFromRandomSamples) { expect_genus_and_map(dense_torus(), 4000, 0.0, 1, 1.03); }
+TEST(Landmarks, TorusWithNoiseOf10Percent) { expect_genus_and_map(dense_torus(), 4000, 0.10, 1, 1.05); }
+TEST(Landmarks, TorusWithNoiseOf25Percent) { expect_genus_and_map(dense_torus(), 4000, 0.25, 1, 1.10); }
+TEST(Landmarks, TorusWithNoiseOf50Percent) { expect_genus_and_map(dense_torus(), 4000, 0.50, 1, 1.25); }
+TEST(Landmarks, TorusWithGradedDensity) { expect_genus_and_map(dense_torus(), 4000, 0.0, 1, 1.03, graded(3.0)); }
+
+// The modulus at 20,000 blue-noise points through the default route: loops from 8,000 landmarks, the map on
+// every point. Exact τ = i r/√(R² − r²) = i/√3.
+TEST(Landmarks, TorusModulusAt20000Points) {
+  const auto c = shapes::torus(2.0, 1.0, {20000, 1});
+  const param::Parameterization p = param::parameterize(c);
+  ASSERT_EQ(p.genus, 1);
+  const auto t = param::torus_modulus(p);
+  EXPECT_NEAR(t[0], 0.0, 1e-3);
+  EXPECT_LT(std::abs(t[1] * std::sqrt(3.0) - 1), 5e-4) << "Im τ " << t[1];
 }
