@@ -1,5 +1,5 @@
 #pragma once
-// Operators on a denoised copy (param-topology). Scanner noise of 10–50 % of the spacing, off the surface,
+// Operators on a denoised copy. Scanner noise of 10–50 % of the spacing, off the surface,
 // spoils the periodic harmonic forms near their cuts (their periods along the loops miss the integers by 0.2–1.3
 // at 10–50 % noise on a 4,000-point torus), while the MLS surface through the same points is smooth. So a noisy
 // cloud is parameterized on its points moved onto the MLS surface (core/pointcloud/mls_projection.h), one

@@ -1,5 +1,5 @@
 #pragma once
-// Topology on blue-noise landmarks (param-topology, the default route of parameterize): the fair Morse
+// Topology on blue-noise landmarks (the default route of parameterize): the fair Morse
 // function, its saddles and the separatrix loops of paper §3.3 are computed on a Poisson-disk subsample of the
 // cloud, then the loops are carried over to every point and the cuts, the periodic harmonic forms of eq. (1)
 // and the integer-period checks are made on the full cloud with its own operators.

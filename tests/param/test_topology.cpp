@@ -565,7 +565,7 @@ const pointcloud::Cloud& dense_double_torus() {
 
 // The double torus's homology on the landmarks (genus 2, four loops with a unimodular intersection matrix
 // and integer periods on the whole cloud), denoised as parameterize does. Its patches are not asserted here:
-// the zeros and cylinders of the full i.i.d. cloud fail on some seeds (docs/param-topology.md "Landmarks").
+// the zeros and cylinders of the full i.i.d. cloud fail on some seeds (docs/topology.md "Landmarks").
 void expect_double_torus_homology(std::size_t n, double noise, const std::function<double(const Vec3&)>& density = {}) {
   for (std::uint64_t seed : {1, 2, 3}) {
     pointcloud::Cloud c = scanned(dense_double_torus(), n, noise, seed, density);
