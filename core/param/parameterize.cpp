@@ -76,8 +76,20 @@ HomologyBasis find_homology(const pointcloud::Cloud& cloud, const Laplacian& lap
   HomologyOptions h;
   h.operator_k = std::max(o.k, o.gradient_k);
   if (o.topology == "morse") return homology_basis(cloud, lap, grad, h);
-  return with_fallback([&] { return landmark_homology(cloud, lap, grad, h); },
-                       [&] { return homology_basis(cloud, lap, grad, h); }, "on the landmarks", "on every point");
+  HomologyBasis hb = with_fallback([&] { return landmark_homology(cloud, lap, grad, h); },
+                                   [&] { return homology_basis(cloud, lap, grad, h); }, "on the landmarks",
+                                   "on every point");
+  // A closed torus maps from either set of loops alike. The patch decompositions (genus >= 2, boundaries)
+  // follow the loops' cuts: where every point gives a basis, its loops are kept (on the double torus with a
+  // hole the landmarks' loops gave 5 patches instead of 4, and a worse shell fit at 1,600 nodes); the
+  // landmarks' basis is kept where every point's fails (i.i.d. and noisy samplings).
+  if (hb.genus <= 1 && hb.boundaries == 0) return hb;
+  try {
+    return homology_basis(cloud, lap, grad, h);
+  } catch (const Error& e) {
+    log::detail(std::string("topology on every point failed (") + e.what() + "); the landmarks' loops are kept");
+    return hb;
+  }
 }
 
 // Everything on the cloud's own points (parameterize() chooses them).
