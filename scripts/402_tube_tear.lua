@@ -4,6 +4,8 @@
 -- and the pulled half moves away. Jittered-grid sampling (not blue noise).
 -- Run:  pointshell scripts/402_tube_tear.lua [out_dir] [full]
 --   (full: 8,000 points and 500 nodes, the gallery's size; default: 3,000 points and 260 nodes)
+-- Image: tube_tear_stress.png
+-- Image: tube_tear_domain.png
 local out = arg and arg[1] or "."
 local full = ps.args[2] == "full"
 local R, L = 0.5, 2.0

@@ -5,6 +5,8 @@
 -- the rectangles.
 -- Run:  pointshell scripts/403_bunny_tear.lua [bunny00.off] [out_dir] [full]
 --   (full: 500 nodes, the gallery's size; default: 300 nodes)
+-- Image: bunny_tear_stress.png
+-- Image: bunny_tear_domain.png
 local dir = (arg[0]:match("^(.*)/") or ".")
 local bunny = dofile(dir .. "/lib/bunny.lua")()
 if not bunny then return end
