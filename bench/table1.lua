@@ -62,55 +62,59 @@ row("genus-1 model (knot1.off)", "5", function()
   return {points = c:count(), param = t}
 end)
 
-row("bunny (deform.)", "4 & 7", function()
+-- The opened bunny, parameterized (timed), and a shell on it held at `held` and pulled at `pulled` (rims by
+-- height: 1 the bottom, 2 and 3 the ears).
+local function bunny_shell(options, held, pulled, force)
   local c = bunny_opened()
   local t, p = timed(ps.parameterize, c)
   local loops = rims_by_height(c)
-  local s = ps.shell(p, {E = 5e7, thickness = 0.01 * size_of(c), nodes = 440, nonlinear = false,
-                         damping = {mass = 20, stiffness = 0}})
-  s:fix(loops[1], "xyz")
-  s:force(loops[3], {150, 0, 0})
+  options.thickness = 0.01 * size_of(c)
+  options.damping = {mass = 20, stiffness = 0}
+  local function make()
+    local s = ps.shell(p, options)
+    s:fix(loops[held], "xyz")
+    s:force(loops[pulled], force)
+    return s
+  end
+  return c, t, make, loops
+end
+
+local function result(c, t, n0, s, frame)
+  return {points = c:count(), param = t, nodes = n0 .. "/" .. s:info().nodes, frame = frame}
+end
+
+row("bunny (deform.)", "4 & 7", function()
+  local c, t, make = bunny_shell({E = 5e7, nodes = 440, nonlinear = false}, 1, 3, {150, 0, 0})
+  local s = make()
   local n0 = s:info().nodes
-  return {points = c:count(), param = t, nodes = n0 .. "/" .. s:info().nodes, frame = frames(s, 0.01, 20)}
+  return result(c, t, n0, s, frames(s, 0.01, 20))
 end)
 
 row("bunny bent by changing forces", "10", function()
-  local c = bunny_opened()
-  local t, p = timed(ps.parameterize, c)
-  local loops = rims_by_height(c)
-  local s = ps.shell(p, {E = 1e7, thickness = 0.01 * size_of(c), nodes = 500, damping = {mass = 20, stiffness = 0}})
-  s:fix(loops[1], "xyz")
   -- The user turns the force on the ears as they bend.
-  s:force(loops[2], function(time) return {100 * math.cos(4 * time), 0, 100 * math.sin(4 * time)} end)
-  s:force(loops[3], function(time) return {-100 * math.cos(4 * time), 0, 100 * math.sin(4 * time)} end)
+  local turning = function(time) return {100 * math.cos(4 * time), 0, 100 * math.sin(4 * time)} end
+  local c, t, make, loops = bunny_shell({E = 1e7, nodes = 500}, 1, 3, turning)
+  local s = make()
+  s:force(loops[2], function(time) return {-100 * math.cos(4 * time), 0, 100 * math.sin(4 * time)} end)
   local n0 = s:info().nodes
-  return {points = c:count(), param = t, nodes = n0 .. "/" .. s:info().nodes, frame = frames(s, 0.01, 20)}
+  return result(c, t, n0, s, frames(s, 0.01, 20))
 end)
 
 row("bunny (fracture)", "4 & 11", function()
-  local c = bunny_opened()
-  local t, p = timed(ps.parameterize, c)
-  local loops = rims_by_height(c)
-  local s = ps.shell(p, {E = 1e7, thickness = 0.01 * size_of(c), nodes = 440, nonlinear = false,
-                         damping = {mass = 20, stiffness = 0}})
-  s:fix(loops[2], "xyz")
-  s:force(loops[3], {0, 400, 0})
-  s:solve_static()
+  -- The threshold: half the largest principal stress of the static solution (paper Fig. 11).
+  local c, t, make = bunny_shell({E = 1e7, nodes = 440, nonlinear = false}, 2, 3, {0, 400, 0})
+  local static = make()
+  static:solve_static()
   local peak = 0
-  for i = 1, c:count() do peak = math.max(peak, s:stress(i).max_principal or 0) end
-  local s2 = ps.shell(p, {E = 1e7, thickness = 0.01 * size_of(c), nodes = 440, nonlinear = false,
-                          damping = {mass = 20, stiffness = 0}})
-  s2:fix(loops[2], "xyz")
-  s2:force(loops[3], {0, 400, 0})
-  s2:fracture{threshold = 0.5 * peak}
-  local n0 = s2:info().nodes
+  for i = 1, c:count() do peak = math.max(peak, static:stress(i).max_principal or 0) end
+  local s = make()
+  s:fracture{threshold = 0.5 * peak}
+  local n0 = s:info().nodes
   local t0 = os.clock()
-  s2:run{dt = 0.01, steps = 40, integrator = "backward_euler"}
-  local spent = os.clock() - t0
-  local f = s2:fracture_frames()
-  local per = #f > 0 and (function() local x = 0 for _, r in ipairs(f) do x = x + r.cpu_seconds end return x / #f end)()
-              or spent / 40
-  return {points = c:count(), param = t, nodes = n0 .. "/" .. s2:info().nodes, frame = per}
+  s:run{dt = 0.01, steps = 40, integrator = "backward_euler"}
+  local f, cpu = s:fracture_frames(), 0
+  for _, r in ipairs(f) do cpu = cpu + r.cpu_seconds end
+  return result(c, t, n0, s, #f > 0 and cpu / #f or (os.clock() - t0) / 40)
 end)
 
 row("200k-point torus", "12 (size)", function()
